@@ -1,0 +1,206 @@
+# Skog: top-level build.
+#
+#   make demo      set-up, build, and the main job
+#   make test      set-up, build, and every test (also under ASan + UBSan)
+#   make deps      install the Debian packages that are missing
+#   make all       libskog (static and shared), tools, test programs
+#   make bench     speed figures, each beside its baseline
+#   make fuzz      longer libFuzzer runs of every parser (FUZZ_SECONDS)
+#   make checkabi  compare the ABI with the committed baseline (abi/)
+#   make install   PREFIX=/usr/local DESTDIR=
+#   make clean
+#
+# Parts add themselves by a build.mk in their folder (tools/*/, plugins/*/,
+# tests/*/), so that a new tool or test needs no edit here.
+
+PREFIX  ?= /usr/local
+LIBDIR  ?= $(PREFIX)/lib
+INCDIR  ?= $(PREFIX)/include
+DESTDIR ?=
+BUILD   ?= build
+SAN     ?=
+CC      ?= cc
+CXX     ?= c++
+CLANG   ?= clang
+FUZZ_SECONDS ?= 300
+
+VERSION_H := lib/include/skog/version.h
+version_field = $(shell sed -n 's/^\#define SKOG_VERSION_$(1) \([0-9][0-9]*\).*/\1/p' $(VERSION_H))
+MAJOR   := $(call version_field,MAJOR)
+MINOR   := $(call version_field,MINOR)
+PATCH   := $(call version_field,PATCH)
+VERSION := $(MAJOR).$(MINOR).$(PATCH)
+SONAME  := libskog.so.$(MAJOR)
+
+ifeq ($(SAN),1)
+SANFLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+endif
+
+OPT        ?= -O2
+WARN       := -Wall -Wextra -Werror
+CPPFLAGS   += -Ilib/include -D_POSIX_C_SOURCE=200809L
+CFLAGS_ALL := -std=c11 $(OPT) -g $(WARN) $(SANFLAGS)
+CXXFLAGS_ALL := -std=c++17 $(OPT) -g $(WARN) $(SANFLAGS)
+LDFLAGS_ALL := $(SANFLAGS)
+
+CCD_CFLAGS := $(shell pkg-config --cflags ccd 2>/dev/null)
+CCD_LIBS   := $(or $(shell pkg-config --libs ccd 2>/dev/null),-lccd)
+LIB_LIBS   := $(CCD_LIBS) -lm
+
+LIB_SRC := $(sort $(wildcard lib/src/*.c))
+LIB_OBJ := $(patsubst lib/src/%.c,$(BUILD)/lib/%.o,$(LIB_SRC))
+LIB_HDR := $(wildcard lib/include/skog/*.h) $(wildcard lib/src/*.h)
+LIB_A   := $(BUILD)/lib/libskog.a
+LIB_SO  := $(BUILD)/lib/libskog.so.$(VERSION)
+
+# What parts add: programs to build, unit tests, shell tests, benches.
+BINS        :=
+TEST_PROGS  := $(patsubst tests/unit/%.c,$(BUILD)/tests/%,$(sort $(wildcard tests/unit/test_*.c)))
+TEST_SCRIPTS := $(sort $(wildcard tests/sh/test_*.sh))
+BENCH_PROGS := $(patsubst tests/bench/%.c,$(BUILD)/bench/%,$(sort $(wildcard tests/bench/bench_*.c)))
+FUZZ_SRC    := $(sort $(wildcard tests/fuzz/fuzz_*.c))
+FUZZ_PROGS  := $(patsubst tests/fuzz/%.c,$(BUILD)/fuzz/%,$(FUZZ_SRC))
+RESULTS     := $(BUILD)/test-results
+
+.PHONY: all lib deps test check unit san-unit sh-tests fuzz-smoke fuzz demo bench \
+        checkabi abi-baseline install uninstall clean
+.DEFAULT_GOAL := all
+
+all: lib $(TEST_PROGS) $(BENCH_PROGS) bins
+lib: $(LIB_A) $(BUILD)/lib/$(SONAME) $(BUILD)/lib/libskog.so
+
+-include $(sort $(wildcard tools/*/build.mk plugins/*/build.mk))
+
+.PHONY: bins
+bins: $(BINS)
+
+deps:
+	@sh scripts/deps.sh
+
+# --- the library -----------------------------------------------------------
+
+$(BUILD)/lib/%.o: lib/src/%.c $(LIB_HDR)
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) $(CCD_CFLAGS) $(CFLAGS_ALL) -fPIC -fvisibility=hidden -c $< -o $@
+
+$(LIB_A): $(LIB_OBJ)
+	@rm -f $@
+	ar rcs $@ $^
+
+$(LIB_SO): $(LIB_OBJ) lib/libskog.map
+	$(CC) -shared $(LDFLAGS_ALL) -Wl,-soname,$(SONAME) -Wl,--version-script=lib/libskog.map \
+	  -Wl,--no-undefined -o $@ $(LIB_OBJ) $(LIB_LIBS)
+
+$(BUILD)/lib/$(SONAME): $(LIB_SO)
+	ln -sf $(notdir $<) $@
+$(BUILD)/lib/libskog.so: $(BUILD)/lib/$(SONAME)
+	ln -sf $(notdir $<) $@
+
+# --- tests -------------------------------------------------------------------
+
+TEST_LIBS := $(LIB_A) -lcmocka $(LIB_LIBS) -lpthread
+
+$(BUILD)/tests/%: tests/unit/%.c tests/unit/test_util.h $(LIB_A)
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) -Ilib/src $(CFLAGS_ALL) $< -o $@ $(LDFLAGS_ALL) $(TEST_LIBS)
+
+$(BUILD)/bench/%: tests/bench/%.c $(LIB_A)
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) -Ilib/src $(CFLAGS_ALL) $< -o $@ $(LDFLAGS_ALL) $(LIB_A) $(LIB_LIBS) -lpthread
+
+# make test: set-up first, then a fresh make that sees what deps installed.
+test: deps
+	@$(MAKE) --no-print-directory check
+
+check:
+	@rm -f $(RESULTS)
+	@$(MAKE) --no-print-directory unit
+	@$(MAKE) --no-print-directory BUILD=$(BUILD)/san SAN=1 RESULTS=$(abspath $(RESULTS)) san-unit
+	@$(MAKE) --no-print-directory sh-tests
+	@$(MAKE) --no-print-directory fuzz-smoke
+	@sh scripts/summary.sh $(RESULTS)
+
+unit: all
+	@echo "== unit tests"
+	@mkdir -p $(BUILD)
+	@sh scripts/run-tests.sh unit $(RESULTS) $(TEST_PROGS) || true
+
+san-unit: all
+	@echo "== unit tests under AddressSanitizer and UBSan"
+	@mkdir -p $(BUILD)
+	@ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
+	  sh scripts/run-tests.sh asan+ubsan $(RESULTS) $(TEST_PROGS) || true
+
+sh-tests: all
+	@echo "== command-line, ABI and install tests"
+	@BUILD=$(abspath $(BUILD)) sh scripts/run-tests.sh shell $(RESULTS) $(TEST_SCRIPTS) || true
+
+# --- fuzzing (clang's libFuzzer with ASan and UBSan) -------------------------
+
+FUZZ_FLAGS := -g -O1 -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+FUZZ_LIB_OBJ := $(patsubst lib/src/%.c,$(BUILD)/fuzz/lib/%.o,$(LIB_SRC))
+
+$(BUILD)/fuzz/lib/%.o: lib/src/%.c $(LIB_HDR)
+	@mkdir -p $(@D)
+	$(CLANG) -std=c11 $(CPPFLAGS) $(CCD_CFLAGS) $(FUZZ_FLAGS) -Wall -Wextra -c $< -o $@
+
+# A target, and a one-line runner beside it so that run-tests.sh can count
+# it as a test.
+$(BUILD)/fuzz/%: tests/fuzz/%.c $(FUZZ_LIB_OBJ) scripts/fuzz-run.sh
+	$(CLANG) -std=c11 $(CPPFLAGS) -Ilib/src $(FUZZ_FLAGS) -fsanitize=fuzzer $< $(FUZZ_LIB_OBJ) \
+	  -o $@ $(LIB_LIBS)
+	printf 'exec sh %s %s\n' $(abspath scripts/fuzz-run.sh) $(abspath $@) > $@.sh
+
+# Each target over its seed corpus for a short run: a test of the parsers
+# that make test runs; make fuzz runs them longer.
+fuzz-smoke: $(FUZZ_PROGS)
+	@echo "== fuzz targets, short runs"
+	@FUZZ_SECONDS=$${FUZZ_SMOKE_SECONDS:-10} \
+	  sh scripts/run-tests.sh fuzz $(RESULTS) $(addsuffix .sh,$(FUZZ_PROGS)) || true
+
+fuzz: $(FUZZ_PROGS)
+	@for f in $(FUZZ_PROGS); do FUZZ_SECONDS=$(FUZZ_SECONDS) sh $$f.sh || exit 1; done
+
+# --- demo and bench ----------------------------------------------------------
+
+demo: deps
+	@$(MAKE) --no-print-directory all
+	@$(MAKE) --no-print-directory run-demo
+
+bench: all
+	@for b in $(BENCH_PROGS); do echo "== $$(basename $$b)"; $$b || exit 1; done
+
+# --- ABI ---------------------------------------------------------------------
+
+ABI_BASELINE := abi/libskog.abi
+ABIDIFF := abidiff --no-added-syms --headers-dir1 lib/include/skog --headers-dir2 lib/include/skog
+
+checkabi: $(LIB_SO)
+	@$(ABIDIFF) $(ABI_BASELINE) $(LIB_SO) && echo "checkabi: no ABI change against $(ABI_BASELINE)"
+
+abi-baseline: $(LIB_SO)
+	abidw --headers-dir lib/include/skog --no-corpus-path --out-file $(ABI_BASELINE) $(LIB_SO)
+
+# --- install -----------------------------------------------------------------
+
+$(BUILD)/skog.pc: skog.pc.in $(VERSION_H)
+	@mkdir -p $(@D)
+	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBDIR@|$(LIBDIR)|' -e 's|@INCDIR@|$(INCDIR)|' \
+	    -e 's|@VERSION@|$(VERSION)|' $< > $@
+
+install: lib $(BUILD)/skog.pc
+	install -d $(DESTDIR)$(INCDIR)/skog $(DESTDIR)$(LIBDIR)/pkgconfig
+	install -m 644 lib/include/skog/*.h $(DESTDIR)$(INCDIR)/skog/
+	install -m 644 $(LIB_A) $(DESTDIR)$(LIBDIR)/
+	install -m 755 $(LIB_SO) $(DESTDIR)$(LIBDIR)/
+	ln -sf libskog.so.$(VERSION) $(DESTDIR)$(LIBDIR)/$(SONAME)
+	ln -sf $(SONAME) $(DESTDIR)$(LIBDIR)/libskog.so
+	install -m 644 $(BUILD)/skog.pc $(DESTDIR)$(LIBDIR)/pkgconfig/skog.pc
+	$(INSTALL_EXTRA)
+
+uninstall:
+	rm -rf $(DESTDIR)$(INCDIR)/skog
+	rm -f $(DESTDIR)$(LIBDIR)/libskog.* $(DESTDIR)$(LIBDIR)/pkgconfig/skog.pc
+
+clean:
+	rm -rf $(BUILD)

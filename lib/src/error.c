@@ -1,0 +1,40 @@
+/* Error names and the helper that fills a caller's skog_error. */
+#include "error_report.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+
+const char *skog_strerror(int code) {
+  switch (code) {
+    case SKOG_OK: return "success";
+    case SKOG_NOHIT: return "no hit";
+    case SKOG_EINVAL: return "invalid argument";
+    case SKOG_ENOMEM: return "out of memory";
+    case SKOG_EIO: return "input/output error";
+    case SKOG_EFORMAT: return "malformed file";
+    case SKOG_EOUTSIDE: return "outside the grid";
+    case SKOG_ERANGE: return "value out of range";
+    case SKOG_EKEY: return "unknown or missing key";
+    case SKOG_EUNSUPPORTED: return "not supported";
+    case SKOG_ECALLBACK: return "callback failed";
+    default: return "unknown error code";
+  }
+}
+
+int sk_fail(skog_error *err, int code, const char *fmt, ...) {
+  if (err) {
+    va_list ap;
+    err->code = code;
+    va_start(ap, fmt);
+    vsnprintf(err->message, sizeof err->message, fmt, ap);
+    va_end(ap);
+  }
+  return code;
+}
+
+void sk_clear_error(skog_error *err) {
+  if (err) {
+    err->code = SKOG_OK;
+    err->message[0] = '\0';
+  }
+}

@@ -1,0 +1,56 @@
+/* Private: the terrain object shared by grid.c, interp.c, terrain.c,
+ * raycast.c, obstacle.c, terrain_callback.c and grid_file.c. */
+#ifndef SK_TERRAIN_IMPL_H
+#define SK_TERRAIN_IMPL_H
+
+#include <stddef.h>
+
+#include "obstacle.h"
+#include "skog/terrain.h"
+
+enum sk_terrain_kind { SK_TERRAIN_GRID = 1, SK_TERRAIN_PLANE = 2, SK_TERRAIN_CALLBACK = 3 };
+
+/* The regular grid and its layers, all ny rows of nx, in one allocation. */
+typedef struct {
+  size_t nx, ny;
+  double x0, y0, dx, dy;
+  double *z, *dzdx, *dzdy, *mu;
+  double *d2zdxdy; /* cross derivative, for bicubic Hermite */
+  int cross_given; /* d2zdxdy came from the caller, not from differences */
+  double mu_default;
+  double zmin, zmax; /* height range of the nodes (bounds for raycasts) */
+} sk_grid;
+
+struct skog_terrain {
+  enum sk_terrain_kind kind;
+  int interpolation; /* SKOG_INTERP_* */
+  sk_grid grid;
+  struct { double z0, dzdx, dzdy, mu; } plane;
+  struct { skog_terrain_ops ops; void *user; } callback;
+  sk_obstacle *obstacles;
+  size_t obstacle_count, obstacle_capacity;
+  char *provenance;
+};
+
+/* Allocates a terrain of the given kind with everything zeroed. */
+skog_terrain *sk_terrain_alloc(enum sk_terrain_kind kind);
+
+/* The ground without obstacles at (x, y): SKOG_OK or SKOG_EOUTSIDE (edge
+ * held) or a negative code from a callback. */
+int sk_ground_sample(const skog_terrain *t, double x, double y, skog_terrain_point *out);
+
+/* Grid interpolation (interp.c). (x, y) must already lie inside the grid. */
+void sk_grid_sample_bilinear(const sk_grid *g, double x, double y, skog_terrain_point *out);
+void sk_grid_sample_bicubic(const sk_grid *g, double x, double y, skog_terrain_point *out);
+
+/* Fills dzdx, dzdy (if derive_slopes) and d2zdxdy (if not cross_given) by
+ * the finite-difference rule of docs/terrain.md, and zmin/zmax. */
+void sk_grid_derive(sk_grid *g, int derive_slopes);
+
+/* Allocates the layers of a grid of nx by ny nodes. */
+int sk_grid_alloc_layers(sk_grid *g, size_t nx, size_t ny, skog_error *err);
+
+/* True if every component is finite. */
+int sk_finite3(const double v[3]);
+
+#endif
