@@ -1,0 +1,42 @@
+/* Private: the tyre parameter set, as tyre_params.c parses and validates it
+ * and the tyre modules read it. Every key of the property file is one field
+ * (docs/formats/tyre.md); all are doubles so that get and set are uniform;
+ * integer keys (DISCS, ELEMENTS, ...) hold whole numbers. */
+#ifndef SK_TYRE_PARAMS_H
+#define SK_TYRE_PARAMS_H
+
+#include "skog/tyre.h"
+
+struct skog_tyre_params {
+  /* geometry */
+  double unloaded_radius;    /* UNLOADED_RADIUS, m: free radius r0 */
+  double width;              /* WIDTH, m: section width W */
+  double discs;              /* DISCS: odd, >= 1 */
+  double elements;           /* ELEMENTS: per disc */
+  double shoulder_drop;      /* SHOULDER_DROP, m: crown drop of the outer discs */
+  /* radial and interradial springs, per element at the reference counts */
+  double k1;                 /* K1, N/m */
+  double k2;                 /* K2, N/m^2 */
+  double k_interradial;      /* K_INTERRADIAL, N/m */
+  double c_radial;           /* C_RADIAL, N s/m per element */
+  double reference_elements; /* REFERENCE_ELEMENTS: the N that k1, k2, k are for */
+  double reference_discs;    /* REFERENCE_DISCS: the n_d that k1, k2, k are for */
+  /* friction and slip */
+  double mu_scale;           /* MU_SCALE: the tyre's friction scale on the ground's mu */
+  double slip_a;             /* SLIP_A: a of (14) */
+  double slip_b;             /* SLIP_B: b of (14) */
+  double lateral_k;          /* LATERAL_K: K of (29), 1/rad */
+  double relaxation_length_x; /* RELAXATION_LENGTH_X, m */
+  double relaxation_length_y; /* RELAXATION_LENGTH_Y, m */
+  double c_tangential;       /* C_TANGENTIAL: damping of the slip states at standstill */
+  double v_min;              /* V_MIN, m/s */
+  /* contact area */
+  double superellipse_n;     /* SUPERELLIPSE_N */
+  double contact_half_width; /* CONTACT_HALF_WIDTH, m: b of (37) */
+  double element_area;       /* ELEMENT_AREA, m^2: 0 = arc length x disc width */
+  /* behaviour */
+  double outside_mode;       /* OUTSIDE_MODE: 0 edge height held, 1 no contact off the grid */
+  double inflation_pressure; /* INFLATION_PRESSURE, Pa: what the set was made for */
+};
+
+#endif
