@@ -26,8 +26,8 @@ for prog in "$@"; do
     *.sh)
       if [ $rc -eq 0 ]; then pass=1; fail=0; else pass=0; fail=1; fi ;;
     *)
-      pass=$(sed -n 's/^\[  PASSED  \] \([0-9]*\) test.*/\1/p' "$log" | tail -n 1)
-      fail=$(sed -n 's/^\[  FAILED  \] \([0-9]*\) test.*/\1/p' "$log" | tail -n 1)
+      pass=$(sed -n 's/.*\[  PASSED  \] \([0-9]*\) test.*/\1/p' "$log" | tail -n 1)
+      fail=$(sed -n 's/.*\[  FAILED  \] \([0-9]*\) test.*/\1/p' "$log" | tail -n 1)
       pass=${pass:-0}
       fail=${fail:-0}
       if [ $rc -ne 0 ] && [ "$fail" -eq 0 ]; then fail=1; fi ;;
