@@ -8,9 +8,6 @@
 #include "error_report.h"
 #include "terrain_impl.h"
 
-/* Five layers of doubles must fit in memory and in size_t arithmetic. */
-#define SK_GRID_MAX_NODES ((size_t)1 << 28)
-
 skog_terrain *sk_terrain_alloc(enum sk_terrain_kind kind) {
   skog_terrain *t = calloc(1, sizeof *t);
   if (t) {
@@ -81,15 +78,41 @@ void sk_grid_derive(sk_grid *g, int derive_slopes) {
   g->zmax = hi;
 }
 
-static int check_layer(const double *v, size_t n, const char *name, int nonnegative,
-                       skog_error *err) {
+static int check_layer(const double *v, size_t n, const char *layer, double limit,
+                       int nonnegative, const char *name, skog_error *err) {
   for (size_t k = 0; k < n; k++) {
-    if (!isfinite(v[k]))
-      return sk_fail(err, SKOG_EINVAL, "grid layer %s: node %zu is not finite", name, k);
+    if (!sk_within(v[k], limit))
+      return sk_fail(err, isfinite(v[k]) ? SKOG_ERANGE : SKOG_EINVAL,
+                     "%sgrid layer %s: node %zu is %g, expected a finite value within +-%g", name,
+                     layer, k, v[k], limit);
     if (nonnegative && v[k] < 0)
-      return sk_fail(err, SKOG_ERANGE, "grid layer %s: node %zu is negative (%g)", name, k, v[k]);
+      return sk_fail(err, SKOG_ERANGE, "%sgrid layer %s: node %zu is negative (%g)", name, layer,
+                     k, v[k]);
   }
   return SKOG_OK;
+}
+
+int sk_grid_check(const sk_grid *g, const char *name, skog_error *err) {
+  if (!(g->dx >= SK_GRID_MIN_SPACING && g->dx <= SK_GRID_MAX_SPACING && g->dy >= SK_GRID_MIN_SPACING &&
+        g->dy <= SK_GRID_MAX_SPACING))
+    return sk_fail(err, SKOG_ERANGE, "%sgrid spacing dx %g, dy %g: expected within %g..%g m", name,
+                   g->dx, g->dy, SK_GRID_MIN_SPACING, SK_GRID_MAX_SPACING);
+  double x1 = g->x0 + (double)(g->nx - 1) * g->dx, y1 = g->y0 + (double)(g->ny - 1) * g->dy;
+  if (!(sk_within(g->x0, SK_GRID_MAX_COORD) && sk_within(g->y0, SK_GRID_MAX_COORD) &&
+        sk_within(x1, SK_GRID_MAX_COORD) && sk_within(y1, SK_GRID_MAX_COORD)))
+    return sk_fail(err, SKOG_ERANGE,
+                   "%sgrid extent x %g..%g, y %g..%g: expected within +-%g m", name, g->x0, x1,
+                   g->y0, y1, SK_GRID_MAX_COORD);
+  if (!(sk_within(g->mu_default, SK_GRID_MAX_MU) && g->mu_default >= 0))
+    return sk_fail(err, SKOG_ERANGE, "%sgrid mu_default %g: expected within 0..%g", name,
+                   g->mu_default, SK_GRID_MAX_MU);
+  size_t n = g->nx * g->ny;
+  int rc = check_layer(g->z, n, "z", SK_GRID_MAX_HEIGHT, 0, name, err);
+  if (rc == SKOG_OK) rc = check_layer(g->dzdx, n, "dzdx", SK_GRID_MAX_SLOPE, 0, name, err);
+  if (rc == SKOG_OK) rc = check_layer(g->dzdy, n, "dzdy", SK_GRID_MAX_SLOPE, 0, name, err);
+  if (rc == SKOG_OK) rc = check_layer(g->mu, n, "mu", SK_GRID_MAX_MU, 1, name, err);
+  if (rc == SKOG_OK) rc = check_layer(g->d2zdxdy, n, "d2zdxdy", SK_GRID_MAX_CROSS, 0, name, err);
+  return rc;
 }
 
 int skog_terrain_create_grid(const skog_grid_desc *desc_in, skog_terrain **out,
@@ -131,15 +154,6 @@ int skog_terrain_create_grid(const skog_grid_desc *desc_in, skog_terrain **out,
   g->mu_default = d.mu_default;
   g->cross_given = d.d2zdxdy != NULL && d.dzdx != NULL && d.dzdy != NULL;
 
-  rc = check_layer(d.z, n, "z", 0, err);
-  if (rc == SKOG_OK && d.dzdx) rc = check_layer(d.dzdx, n, "dzdx", 0, err);
-  if (rc == SKOG_OK && d.dzdy) rc = check_layer(d.dzdy, n, "dzdy", 0, err);
-  if (rc == SKOG_OK && g->cross_given) rc = check_layer(d.d2zdxdy, n, "d2zdxdy", 0, err);
-  if (rc == SKOG_OK && d.mu) rc = check_layer(d.mu, n, "mu", 1, err);
-  if (rc != SKOG_OK) {
-    skog_terrain_free(t);
-    return rc;
-  }
   memcpy(g->z, d.z, n * sizeof *g->z);
   int derive_slopes = !(d.dzdx && d.dzdy);
   if (!derive_slopes) {
@@ -151,7 +165,17 @@ int skog_terrain_create_grid(const skog_grid_desc *desc_in, skog_terrain **out,
     memcpy(g->mu, d.mu, n * sizeof *g->mu);
   else
     for (size_t k = 0; k < n; k++) g->mu[k] = d.mu_default;
-  sk_grid_derive(g, derive_slopes);
+  /* Heights first, so that a NaN is named before it spoils the slopes
+   * derived from it; then everything, derived layers included. */
+  rc = check_layer(g->z, n, "z", SK_GRID_MAX_HEIGHT, 0, "", err);
+  if (rc == SKOG_OK) {
+    sk_grid_derive(g, derive_slopes);
+    rc = sk_grid_check(g, "", err);
+  }
+  if (rc != SKOG_OK) {
+    skog_terrain_free(t);
+    return rc;
+  }
   *out = t;
   return SKOG_OK;
 }

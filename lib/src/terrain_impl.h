@@ -6,7 +6,23 @@
 #include <stddef.h>
 
 #include "obstacle.h"
+#include "skog/error.h"
 #include "skog/terrain.h"
+
+/* Limits on a grid. Within them every interpolated height and gradient is
+ * finite (interp.c sums terms up to dx*dy*|d2z/dxdy|, divided by dx: far
+ * below DBL_MAX), so sampling never returns infinity or NaN. */
+#define SK_GRID_MAX_NODES ((size_t)1 << 28)
+#define SK_GRID_MAX_COORD 1e9    /* m: |x0|, |y0| and the far edges */
+#define SK_GRID_MIN_SPACING 1e-6 /* m */
+#define SK_GRID_MAX_SPACING 1e6  /* m */
+#define SK_GRID_MAX_HEIGHT 1e6   /* m: |z| */
+#define SK_GRID_MAX_SLOPE 1e7    /* |dz/dx|, |dz/dy| */
+#define SK_GRID_MAX_CROSS 1e14   /* 1/m: |d2z/dxdy| */
+#define SK_GRID_MAX_MU 100.0
+
+/* 1 if v is finite and |v| <= limit (NaN fails both comparisons). */
+static inline int sk_within(double v, double limit) { return v >= -limit && v <= limit; }
 
 enum sk_terrain_kind { SK_TERRAIN_GRID = 1, SK_TERRAIN_PLANE = 2, SK_TERRAIN_CALLBACK = 3 };
 
@@ -42,6 +58,10 @@ int sk_ground_sample(const skog_terrain *t, double x, double y, skog_terrain_poi
 /* Grid interpolation (interp.c). (x, y) must already lie inside the grid. */
 void sk_grid_sample_bilinear(const sk_grid *g, double x, double y, skog_terrain_point *out);
 void sk_grid_sample_bicubic(const sk_grid *g, double x, double y, skog_terrain_point *out);
+
+/* Checks the geometry (spacing, origin, far edges) and every layer of a
+ * filled grid against the limits above; name prefixes the message. */
+int sk_grid_check(const sk_grid *g, const char *name, skog_error *err);
 
 /* Fills dzdx, dzdy (if derive_slopes) and d2zdxdy (if not cross_given) by
  * the finite-difference rule of docs/terrain.md, and zmin/zmax. */

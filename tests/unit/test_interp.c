@@ -243,6 +243,15 @@ static void grid_description_is_validated(void **state) {
   assert_int_equal(skog_terrain_create_grid(&d, &t, &err), SKOG_EINVAL);
   assert_non_null(strstr(err.message, "node 4"));
   z[4] = 4;
+  /* The limits within which sampling stays finite (terrain_impl.h). */
+  z[2] = 1e300;
+  assert_int_equal(skog_terrain_create_grid(&d, &t, &err), SKOG_ERANGE);
+  assert_non_null(strstr(err.message, "layer z: node 2"));
+  z[2] = 2;
+  d.dx = 1e-300;
+  assert_int_equal(skog_terrain_create_grid(&d, &t, &err), SKOG_ERANGE);
+  assert_non_null(strstr(err.message, "spacing"));
+  d.dx = 1;
   d.struct_size = 8;
   assert_int_equal(skog_terrain_create_grid(&d, &t, &err), SKOG_EINVAL);
   assert_null(t);
