@@ -39,4 +39,32 @@ struct skog_tyre_params {
   double inflation_pressure; /* INFLATION_PRESSURE, Pa: what the set was made for */
 };
 
+/* Added by tyre_params.c (append-only below this line). */
+#include <stdio.h>
+
+/* The key table, read-only, for tests, tools and the docs: one row per key
+ * of the property file, in the order of docs/formats/tyre.md. */
+typedef struct {
+  const char *name;    /* upper case, as in the file */
+  const char *section; /* without brackets, e.g. "VERTICAL" */
+  const char *unit;    /* SI, "" for none */
+  double min, max;     /* allowed range, SI */
+  int min_open;        /* 1: the minimum itself is not allowed */
+  int integer, odd;    /* whole numbers only; odd ones only */
+  int required;        /* a file must give it */
+  int derived;         /* omitted from a file: computed from other keys */
+  double def;          /* the value in skog_tyre_params_default */
+  double absent;       /* omitted from a file, not required, not derived */
+  const char *meaning; /* one line for the docs */
+} sk_tyre_key_info;
+
+size_t sk_tyre_key_count(void);
+/* Row i (0 <= i < sk_tyre_key_count()); SKOG_EINVAL past the end. */
+int sk_tyre_key_info_at(size_t i, sk_tyre_key_info *out);
+
+/* Writes params as a complete property file that skog_tyre_params_load
+ * reads back bit-exactly (every key, %.17g); title goes into the leading
+ * comment (NULL: none). SKOG_EIO when the stream fails. */
+int sk_tyre_params_write(const skog_tyre_params *params, FILE *f, const char *title);
+
 #endif
