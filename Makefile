@@ -139,6 +139,7 @@ sh-tests: all
 
 FUZZ_FLAGS := -g -O1 -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
 FUZZ_LIB_OBJ := $(patsubst lib/src/%.c,$(BUILD)/fuzz/lib/%.o,$(LIB_SRC))
+.SECONDARY: $(FUZZ_LIB_OBJ)
 
 $(BUILD)/fuzz/lib/%.o: lib/src/%.c $(LIB_HDR)
 	@mkdir -p $(@D)
