@@ -100,7 +100,7 @@ $(BUILD)/lib/libskog.so: $(BUILD)/lib/$(SONAME)
 
 TEST_LIBS := $(LIB_A) -lcmocka $(LIB_LIBS) -lpthread
 
-$(BUILD)/tests/%: tests/unit/%.c tests/unit/test_util.h $(LIB_A)
+$(BUILD)/tests/%: tests/unit/%.c $(wildcard tests/unit/*.h) $(LIB_A)
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) -Ilib/src $(CFLAGS_ALL) $< -o $@ $(LDFLAGS_ALL) $(TEST_LIBS)
 

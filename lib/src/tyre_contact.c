@@ -1,0 +1,489 @@
+/* What the tyre needs of the ground, fast: an upper bound of its height
+ * over a disc's footprint (to cull elements that cannot touch), and the
+ * first crossing of an element's ray with a grid's ground.
+ *
+ * The bound over a grid cell: a cell's height patch is a bicubic Bezier
+ * patch whose control points at corner n are z_n + (+-dx z_x)/3 +
+ * (+-dy z_y)/3 + (+-dx dy z_xy)/9 (patch_bernstein.c), so by the convex hull
+ * property the patch never exceeds the largest over its corners of
+ *   z + (dx |z_x| + dy |z_y|)/3 + dx dy |z_xy|/9,
+ * and a bilinear patch never exceeds its largest corner. Outside the grid
+ * the height is edge-held, so the edge cells bound it too. */
+#include <float.h>
+#include <limits.h>
+#include <math.h>
+
+#include "patch_bernstein.h"
+#include "raycast_ground.h"
+#include "terrain_impl.h"
+#include "tyre_internal.h"
+
+/* The bound of the nodes k0..k1 (consecutive in memory, one grid row):
+ * two accumulators, no calls, so that the loop runs at a few instructions
+ * a node. */
+static double run_bound(const sk_grid *g, int bicubic, size_t k0, size_t k1) {
+  const double *z = g->z;
+  double m0 = -INFINITY, m1 = -INFINITY;
+  size_t k = k0;
+  if (!bicubic) {
+    for (; k + 1 <= k1; k += 2) {
+      m0 = z[k] > m0 ? z[k] : m0;
+      m1 = z[k + 1] > m1 ? z[k + 1] : m1;
+    }
+    if (k == k1) m0 = z[k] > m0 ? z[k] : m0;
+    return m0 > m1 ? m0 : m1;
+  }
+  const double *zx = g->dzdx, *zy = g->dzdy, *zxy = g->d2zdxdy;
+  const double cx = g->dx / 3.0, cy = g->dy / 3.0, cxy = g->dx * g->dy / 9.0;
+  for (; k + 1 <= k1; k += 2) {
+    double v0 = z[k] + cx * fabs(zx[k]) + cy * fabs(zy[k]) + cxy * fabs(zxy[k]);
+    double v1 = z[k + 1] + cx * fabs(zx[k + 1]) + cy * fabs(zy[k + 1]) + cxy * fabs(zxy[k + 1]);
+    m0 = v0 > m0 ? v0 : m0;
+    m1 = v1 > m1 ? v1 : m1;
+  }
+  if (k == k1) {
+    double v0 = z[k] + cx * fabs(zx[k]) + cy * fabs(zy[k]) + cxy * fabs(zxy[k]);
+    m0 = v0 > m0 ? v0 : m0;
+  }
+  return m0 > m1 ? m0 : m1;
+}
+
+/* floor(xi) clamped to [0, n-1]. */
+static long clamp_floor(double xi, long n) {
+  if (!(xi > 0)) return 0;
+  if (xi >= (double)(n - 1)) return n - 1;
+  return (long)xi; /* xi > 0: truncation is floor */
+}
+
+/* The bound over the cells that the rectangle touches. The rectangle is a
+ * centre line P(s) = p + s h, |s| <= hs, widened by hl along g. In grid
+ * units, row by row of nodes (rows run along x in memory): node row j is a
+ * corner of the cells between rows j-1 and j+1, so it is needed where the
+ * strip reaches into Y in [j-1, j+1]; the centre line is there for s in an
+ * interval, over which X spans a range, widened by the strip's half width;
+ * the nodes of that range are contiguous. Beyond the grid the height is
+ * edge-held, so the first and last rows also stand for everything beyond
+ * them, and clamping X does the same for the columns. */
+static double grid_bound(const sk_grid *g, int bicubic, const double p[2], const double h[2],
+                         const double gv[2], double hs, double hl) {
+  const long nx = (long)g->nx, ny = (long)g->ny;
+  const double px = (p[0] - g->x0) / g->dx, py = (p[1] - g->y0) / g->dy;
+  const double hx = h[0] / g->dx, hy = h[1] / g->dy;
+  const double wx = hl * fabs(gv[0]) / g->dx, wy = hl * fabs(gv[1]) / g->dy;
+  const double reach_y = hs * fabs(hy) + wy;
+  long j0 = clamp_floor(py - reach_y - 1, ny), j1 = clamp_floor(py + reach_y + 1, ny) + 1;
+  if (j1 > ny - 1) j1 = ny - 1;
+  double best = -INFINITY;
+  for (long j = j0; j <= j1; j++) {
+    double lo = (double)j - 1 - wy, hi = (double)j + 1 + wy;
+    if (j == 0) lo = -INFINITY;
+    if (j == ny - 1) hi = INFINITY;
+    double s_lo = -hs, s_hi = hs;
+    if (hy != 0) {
+      double a = (lo - py) / hy, b = (hi - py) / hy;
+      if (a > b) {
+        double tmp = a;
+        a = b, b = tmp;
+      }
+      if (a > s_lo) s_lo = a;
+      if (b < s_hi) s_hi = b;
+    } else if (py < lo || py > hi) {
+      continue;
+    }
+    if (s_lo > s_hi) continue;
+    double xa = px + s_lo * hx, xb = px + s_hi * hx;
+    if (xa > xb) {
+      double tmp = xa;
+      xa = xb, xb = tmp;
+    }
+    long i0 = clamp_floor(xa - wx, nx), i1 = clamp_floor(xb + wx, nx) + 1;
+    if (i1 > nx - 1) i1 = nx - 1;
+    size_t base = (size_t)j * g->nx;
+    double v = run_bound(g, bicubic, base + (size_t)i0, base + (size_t)i1);
+    best = v > best ? v : best;
+  }
+  return best;
+}
+
+double sk_height_bound(const skog_terrain *terrain, const double centre[2], const double h[2],
+                       const double gv[2], double hs, double hl) {
+  double ex = hs * fabs(h[0]) + hl * fabs(gv[0]), ey = hs * fabs(h[1]) + hl * fabs(gv[1]);
+  double best;
+  switch (terrain->kind) {
+    case SK_TERRAIN_GRID:
+      best = grid_bound(&terrain->grid, terrain->interpolation == SKOG_INTERP_BICUBIC, centre, h,
+                        gv, hs, hl);
+      break;
+    case SK_TERRAIN_PLANE: {
+      /* A plane's largest height over the box is at a corner of it. */
+      best = terrain->plane.z0 + terrain->plane.dzdx * centre[0] +
+             terrain->plane.dzdy * centre[1] + fabs(terrain->plane.dzdx) * ex +
+             fabs(terrain->plane.dzdy) * ey;
+      break;
+    }
+    default:
+      return INFINITY;
+  }
+  for (size_t k = 0; k < terrain->obstacle_count; k++) {
+    const sk_obstacle *ob = &terrain->obstacles[k];
+    if (ob->hi[0] >= centre[0] - ex && ob->lo[0] <= centre[0] + ex &&
+        ob->hi[1] >= centre[1] - ey && ob->lo[1] <= centre[1] + ey && ob->hi[2] > best)
+      best = ob->hi[2];
+  }
+  /* A hair above, so that rounding in the callers' comparisons stays on
+   * the safe side. */
+  return best + 1e-9 * (1.0 + fabs(best));
+}
+
+/* --- the first crossing on a grid ------------------------------------------
+ *
+ * The same surface and the same walk as raycast_grid.c (cells along the
+ * ray's xy projection; edge-held outside; on each interval the gap
+ * ray z - surface z is a degree-6 Bernstein polynomial), with two savings
+ * that matter when hundreds of short rays are cast per step: a cell is
+ * first rejected on its four corners' bound, and the crossing is refined by
+ * Newton's method on that polynomial itself rather than by sampling the
+ * grid at every iteration. One sample at the end reports the ground there. */
+
+#define NB (SK_SEG_DEGREE + 1)
+#define SUBDIV_MAX_DEPTH 40
+#define SUBDIV_BUDGET 256
+
+enum { ROOT_NONE = 0, ROOT_AT = 1, ROOT_BRACKET = 2 };
+
+typedef struct {
+  double tol;  /* graze tolerance in z, m */
+  int budget;  /* subdivisions left */
+  double a, b; /* ROOT_AT a, or ROOT_BRACKET [a, b] */
+} sk_root_search;
+
+/* The first root of F on [s0, s1], none before s0: the rule of
+ * raycast_grid.c, so that both searches call the same rays grazes. */
+static int first_root(const double F[NB], double s0, double s1, int depth, sk_root_search *rs) {
+  if (F[0] <= 0) {
+    rs->a = s0;
+    return ROOT_AT;
+  }
+  double lo = F[0];
+  int falling = 1;
+  for (int k = 1; k < NB; k++) {
+    if (F[k] < lo) lo = F[k];
+    if (F[k] > F[k - 1]) falling = 0;
+  }
+  if (lo > 0) return ROOT_NONE;
+  if (falling) {
+    rs->a = s0, rs->b = s1;
+    return ROOT_BRACKET;
+  }
+  double spread = 0;
+  for (int k = 1; k < NB - 1; k++) {
+    double chord = F[0] + (F[NB - 1] - F[0]) * k / (double)(NB - 1);
+    spread = fmax(spread, fabs(F[k] - chord));
+  }
+  if (spread <= rs->tol || depth >= SUBDIV_MAX_DEPTH || --rs->budget < 0) {
+    if (F[NB - 1] <= 0) {
+      rs->a = s0, rs->b = s1;
+      return ROOT_BRACKET;
+    }
+    rs->a = F[0] <= F[NB - 1] ? s0 : s1;
+    return ROOT_AT;
+  }
+  double left[NB], right[NB], sm = 0.5 * (s0 + s1);
+  sk_bernstein_split(F, left, right);
+  int found = first_root(left, s0, sm, depth + 1, rs);
+  return found ? found : first_root(right, sm, s1, depth + 1, rs);
+}
+
+/* The crossing of F (falling from + at a to <= 0 at b, parameters in
+ * [0, 1]) to within tol: safeguarded Newton, bisection when Newton leaves
+ * the bracket. F is turned into its power form once, so that each
+ * iteration is a Horner evaluation (degree 6 on [0, 1] is well
+ * conditioned: the rounding stays near 1e-15 of the coefficients). */
+static double refine_root(const double F[NB], double a, double b, double tol) {
+  /* p(t) = sum_j c_j t^j, c_j = C(6,j) sum_{k<=j} (-1)^(j-k) C(j,k) F_k. */
+  static const double C6[NB] = {1, 6, 15, 20, 15, 6, 1};
+  static const double Cjk[NB][NB] = {{1},
+                                     {1, 1},
+                                     {1, 2, 1},
+                                     {1, 3, 3, 1},
+                                     {1, 4, 6, 4, 1},
+                                     {1, 5, 10, 10, 5, 1},
+                                     {1, 6, 15, 20, 15, 6, 1}};
+  double c[NB];
+  for (int j = 0; j < NB; j++) {
+    double acc = 0;
+    for (int k = 0; k <= j; k++) acc += ((j - k) & 1 ? -1.0 : 1.0) * Cjk[j][k] * F[k];
+    c[j] = C6[j] * acc;
+  }
+#define HORNER(t, f, df)                                  \
+  do {                                                    \
+    f = c[NB - 1], df = 0;                                \
+    for (int k_ = NB - 2; k_ >= 0; k_--) {                \
+      df = df * (t) + f;                                  \
+      f = f * (t) + c[k_];                                \
+    }                                                     \
+  } while (0)
+  double fa, fb, df;
+  HORNER(a, fa, df);
+  HORNER(b, fb, df);
+  if (!(fa > 0)) return a;
+  if (fb > 0) return fb <= fa ? b : a; /* rounding spoilt the bracket: the nearer end */
+  double t = a + (b - a) * fa / (fa - fb); /* regula falsi to start */
+  for (int it = 0; it < 100; it++) {
+    double f;
+    HORNER(t, f, df);
+    if (f > 0)
+      a = t;
+    else
+      b = t;
+    if (f == 0 || b - a <= tol) break;
+    double next = df < 0 ? t - f / df : 0.5 * (a + b);
+    if (!(next > a && next < b)) next = 0.5 * (a + b);
+    double step = next - t;
+    t = next;
+    if (fabs(step) <= 0.25 * tol) break;
+  }
+#undef HORNER
+  return t;
+}
+
+typedef struct {
+  double xi0, rate;
+  long n, next; /* the next grid line the ray meets, -1 when none */
+} sk_axis;
+
+static void axis_init(sk_axis *a, double o, double d, double origin, double h, size_t n) {
+  a->xi0 = (o - origin) / h;
+  a->rate = d / h;
+  a->n = (long)n;
+  a->next = -1;
+  /* Inside [0, n-1] truncation is floor; ceil is one more unless whole. */
+  if (a->rate > 0 && a->xi0 < (double)(n - 1)) {
+    a->next = a->xi0 < 0 ? 0 : (long)a->xi0 + 1;
+  } else if (a->rate < 0 && a->xi0 > 0) {
+    long k = (long)a->xi0;
+    a->next = a->xi0 > (double)(n - 1) ? a->n - 1 : ((double)k < a->xi0 ? k : k - 1);
+  }
+}
+
+static double axis_line_t(const sk_axis *a) {
+  return a->next < 0 ? INFINITY : ((double)a->next - a->xi0) / a->rate;
+}
+
+static void axis_advance(sk_axis *a) {
+  if (a->rate > 0)
+    a->next = a->next + 1 < a->n ? a->next + 1 : -1;
+  else
+    a->next = a->next - 1;
+}
+
+static size_t axis_cell(const sk_axis *a, double t) {
+  double xi = a->xi0 + t * a->rate;
+  if (!(xi > 0)) return 0;
+  size_t i = (size_t)xi;
+  return i > (size_t)(a->n - 2) ? (size_t)(a->n - 2) : i;
+}
+
+static double axis_local(const sk_axis *a, double t, size_t cell) {
+  double xi = a->xi0 + t * a->rate;
+  if (xi < 0) xi = 0;
+  if (xi > (double)(a->n - 1)) xi = (double)(a->n - 1);
+  double u = xi - (double)cell;
+  return u < 0 ? 0 : u > 1 ? 1 : u;
+}
+
+/* The cubic Bernstein basis at t and its derivative. */
+static void cubic_basis(double t, double B[4], double D[4]) {
+  double m = 1 - t;
+  B[0] = m * m * m, B[1] = 3 * t * m * m, B[2] = 3 * t * t * m, B[3] = t * t * t;
+  D[0] = -3 * m * m, D[1] = 3 * m * m - 6 * t * m, D[2] = 6 * t * m - 3 * t * t, D[3] = 3 * t * t;
+}
+
+/* The patch of control net c at local (u, v), with its derivatives along
+ * u and v (per unit of the local coordinates). */
+static double net_eval(const double c[4][4], double u, double v, double *pu, double *pv) {
+  double Bu[4], Du[4], Bv[4], Dv[4];
+  cubic_basis(u, Bu, Du);
+  cubic_basis(v, Bv, Dv);
+  double z = 0, zu = 0, zv = 0;
+  for (int a = 0; a < 4; a++) {
+    double row = c[a][0] * Bv[0] + c[a][1] * Bv[1] + c[a][2] * Bv[2] + c[a][3] * Bv[3];
+    double drow = c[a][0] * Dv[0] + c[a][1] * Dv[1] + c[a][2] * Dv[2] + c[a][3] * Dv[3];
+    z += Bu[a] * row;
+    zu += Du[a] * row;
+    zv += Bu[a] * drow;
+  }
+  *pu = zu, *pv = zv;
+  return z;
+}
+
+/* The ground at local (u, v) of cell (i, j) with the patch's derivatives
+ * there: what sk_ground_sample reports (the same polynomial), without
+ * locating the cell again. Friction is bilinear, as interp.c has it. The
+ * tyre uses the slopes and the friction; z is the ray's height there. */
+static void net_point(const sk_grid *g, size_t i, size_t j, double z, const double deriv[2],
+                      double u, double v, skog_terrain_point *hit) {
+  hit->z = z;
+  hit->dzdx = deriv[0] / g->dx;
+  hit->dzdy = deriv[1] / g->dy;
+  size_t k00 = j * g->nx + i;
+  const double *mu = g->mu;
+  hit->mu = (1 - u) * (1 - v) * mu[k00] + u * (1 - v) * mu[k00 + 1] + (1 - u) * v * mu[k00 + g->nx] +
+            u * v * mu[k00 + g->nx + 1];
+}
+
+/* The crossing on one interval of the walk, local coordinates (ua, va) to
+ * (ub, vb), ray heights za to zb. Returns 1 with *tau in [0, 1], 0 for
+ * none. Where the net's derivative bounds prove the gap falling over the
+ * whole cell, there is at most one crossing and Newton's method on the
+ * patch finds it; otherwise the Bernstein search of raycast_grid.c. */
+static int cell_crossing(const double c[4][4], double ua, double va, double ub, double vb,
+                         double za, double zb, double len, double s_end, double *tau,
+                         double deriv[2]) {
+  double du = ub - ua, dv = vb - va;
+  /* The derivative nets: d/du has control points 3 (c[a+1][b] - c[a][b]). */
+  double ulo = INFINITY, uhi = -INFINITY, vlo = INFINITY, vhi = -INFINITY;
+  for (int a = 0; a < 3; a++)
+    for (int b = 0; b < 4; b++) {
+      double e = 3 * (c[a + 1][b] - c[a][b]), f = 3 * (c[b][a + 1] - c[b][a]);
+      ulo = e < ulo ? e : ulo, uhi = e > uhi ? e : uhi;
+      vlo = f < vlo ? f : vlo, vhi = f > vhi ? f : vhi;
+    }
+  double rise_min = (du >= 0 ? du * ulo : du * uhi) + (dv >= 0 ? dv * vlo : dv * vhi);
+  const double tol = (SK_REFINE_TOL + 4.0 * DBL_EPSILON * s_end) / len;
+  if ((zb - za) - rise_min < 0) {
+    /* gap(tau) = za + (zb - za) tau - P(u(tau), v(tau)), strictly falling. */
+    double pu, pv;
+    double g0 = za - net_eval(c, ua, va, &pu, &pv);
+    if (!(g0 > 0)) {
+      *tau = 0;
+      deriv[0] = pu, deriv[1] = pv;
+      return 1;
+    }
+    double g1 = zb - net_eval(c, ub, vb, &pu, &pv);
+    if (g1 > 0) return 0;
+    double lo = 0, hi = 1, t = g0 / (g0 - g1);
+    for (int it = 0; it < 100; it++) {
+      double gt = za + (zb - za) * t - net_eval(c, ua + du * t, va + dv * t, &pu, &pv);
+      double dg = (zb - za) - (pu * du + pv * dv);
+      if (gt > 0)
+        lo = t;
+      else
+        hi = t;
+      if (gt == 0 || hi - lo <= tol) break;
+      double next = dg < 0 ? t - gt / dg : 0.5 * (lo + hi);
+      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+      double step = next - t;
+      t = next;
+      if (fabs(step) <= 0.25 * tol) break;
+    }
+    /* The slopes at the last point evaluated, within tol of the answer. */
+    *tau = t;
+    deriv[0] = pu, deriv[1] = pv;
+    return 1;
+  }
+  double P[NB], F[NB];
+  sk_patch_along_segment(c, ua, va, ub, vb, P);
+  static const double frac[NB] = {0, 1 / 6.0, 2 / 6.0, 3 / 6.0, 4 / 6.0, 5 / 6.0, 1};
+  double scale = fmax(fabs(za), fabs(zb));
+  for (int k = 0; k < NB; k++) {
+    F[k] = za + (zb - za) * frac[k] - P[k];
+    scale = fmax(scale, fabs(P[k]));
+  }
+  sk_root_search rs = {1e-12 + 64 * DBL_EPSILON * scale, SUBDIV_BUDGET, 0, 0};
+  int found = first_root(F, 0, 1, 0, &rs);
+  if (found == ROOT_NONE) return 0;
+  *tau = found == ROOT_AT ? rs.a : refine_root(F, rs.a, rs.b, tol);
+  net_eval(c, ua + *tau * du, va + *tau * dv, &deriv[0], &deriv[1]);
+  return 1;
+}
+
+/* The control net of cell (i, j) (patch_bernstein.c's, for the bicubic
+ * Hermite patch: corner n's points are z_n + (+-X)/3 + (+-Y)/3 + (+-XY)/9,
+ * X = dx z_x, Y = dy z_y, XY = dx dy z_xy, signs pointing into the cell),
+ * unrolled, and its largest point. */
+static double bicubic_net(const sk_grid *g, size_t i, size_t j, double c[4][4]) {
+  const size_t k00 = j * g->nx + i;
+  const size_t k[2][2] = {{k00, k00 + g->nx}, {k00 + 1, k00 + g->nx + 1}}; /* [x end][y end] */
+  const double sx = g->dx / 3.0, sy = g->dy / 3.0, sxy = g->dx * g->dy / 9.0;
+  double top = -INFINITY;
+  for (int ea = 0; ea < 2; ea++)
+    for (int eb = 0; eb < 2; eb++) {
+      size_t n = k[ea][eb];
+      double z = g->z[n], X = sx * g->dzdx[n], Y = sy * g->dzdy[n], XY = sxy * g->d2zdxdy[n];
+      /* At the far end of an axis the inner point lies back along it. */
+      double px = ea ? -X : X, py = eb ? -Y : Y, pxy = ea == eb ? XY : -XY;
+      int a0 = 3 * ea, a1 = ea ? 2 : 1, b0 = 3 * eb, b1 = eb ? 2 : 1;
+      c[a0][b0] = z;
+      c[a1][b0] = z + px;
+      c[a0][b1] = z + py;
+      c[a1][b1] = z + px + py + pxy;
+      double m1 = c[a1][b0] > c[a0][b1] ? c[a1][b0] : c[a0][b1];
+      double m2 = z > c[a1][b1] ? z : c[a1][b1];
+      double m = m1 > m2 ? m1 : m2;
+      top = m > top ? m : top;
+    }
+  return top;
+}
+
+int sk_grid_first_crossing(const skog_terrain *terrain, const double origin[3],
+                           const double dir[3], double max_s, double *s_hit,
+                           skog_terrain_point *hit) {
+  const sk_grid *g = &terrain->grid;
+  const int mode = terrain->interpolation;
+  sk_axis ax, ay;
+  axis_init(&ax, origin[0], dir[0], g->x0, g->dx, g->nx);
+  axis_init(&ay, origin[1], dir[1], g->y0, g->dy, g->ny);
+  double tx = axis_line_t(&ax), ty = axis_line_t(&ay);
+  double ta = 0;
+  if (!(max_s > 0)) {
+    /* No length: a hit only if the origin is on or under the surface. */
+    int rc = sk_ground_sample(terrain, origin[0], origin[1], hit);
+    if (rc < 0 && rc != SKOG_EOUTSIDE) return rc;
+    if (origin[2] - hit->z > 0) return 0;
+    *s_hit = 0;
+    return 1;
+  }
+  while (ta < max_s) {
+    double tb = max_s < tx ? max_s : tx;
+    tb = tb < ty ? tb : ty;
+    if (tb > ta) {
+      double tm = 0.5 * (ta + tb);
+      size_t i = axis_cell(&ax, tm), j = axis_cell(&ay, tm);
+      double za = origin[2] + ta * dir[2], zb = origin[2] + tb * dir[2];
+      double zlow = za < zb ? za : zb;
+      double c[4][4], top;
+      if (mode == SKOG_INTERP_BICUBIC) {
+        top = bicubic_net(g, i, j, c);
+      } else if (zlow <= sk_patch_quick_top(g, i, j, mode)) {
+        sk_patch_control_net(g, i, j, mode, c);
+        top = -INFINITY;
+        for (int a = 0; a < 4; a++)
+          for (int b = 0; b < 4; b++) top = c[a][b] > top ? c[a][b] : top;
+      } else {
+        top = -INFINITY;
+      }
+      if (zlow <= top) {
+        double ua = axis_local(&ax, ta, i), va = axis_local(&ay, ta, j);
+        double ub = axis_local(&ax, tb, i), vb = axis_local(&ay, tb, j);
+        double tau, deriv[2];
+        if (cell_crossing(c, ua, va, ub, vb, za, zb, tb - ta, tb, &tau, deriv)) {
+          *s_hit = ta + tau * (tb - ta);
+          net_point(g, i, j, za + tau * (zb - za), deriv, ua + tau * (ub - ua),
+                    va + tau * (vb - va), hit);
+          return 1;
+        }
+      }
+    }
+    ta = tb;
+    while (tx <= ta) {
+      axis_advance(&ax);
+      tx = axis_line_t(&ax);
+    }
+    while (ty <= ta) {
+      axis_advance(&ay);
+      ty = axis_line_t(&ay);
+    }
+  }
+  return 0;
+}

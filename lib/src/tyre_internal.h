@@ -1,0 +1,166 @@
+/* Private: the tyre object shared by tyre.c (create, step, accessors),
+ * tyre_ring.c (element geometry and deflection), tyre_contact.c (the
+ * fast ray-ground search on grids), tyre_force.c (radial forces), tyre_slip.c
+ * (slip, relaxation, friction) and tyre_area.c (contact areas).
+ * docs/model.md describes the model these files implement. */
+#ifndef SK_TYRE_INTERNAL_H
+#define SK_TYRE_INTERNAL_H
+
+#include <stddef.h>
+
+#include "skog/terrain.h"
+#include "skog/tyre.h"
+#include "tyre_params.h"
+
+/* The wheel in the step's frames (model.md §1). */
+typedef struct {
+  double c[3];     /* wheel centre */
+  double a[3];     /* unit spin axis, to the left */
+  double x[3];     /* x_w = normalize(a x e_z): forward, horizontal */
+  double zp[3];    /* z_p = x_w x a: up in the wheel plane */
+  double v[3];     /* centre velocity */
+  double w[3];     /* rim angular velocity */
+  double wc[3];    /* carrier angular velocity: w without its spin about a */
+  double spin;     /* w . a */
+} sk_wheel_frame;
+
+/* One disc: its place and its constants (after the rescaling of §4). */
+typedef struct {
+  double y;         /* lateral offset y_j along a */
+  double r;         /* radius r_j = r0 - crown drop */
+  double area;      /* area one element in contact counts (§11): A_e, A_e/2 on shoulders */
+} sk_disc;
+
+/* One element in contact, in the step's contact list. */
+typedef struct {
+  int disc, index;  /* which element */
+  double d;         /* deflection d_i > 0 */
+  double q[3];      /* contact point */
+  double n[3];      /* unit ground normal there */
+  double mu;        /* ground friction value there (not yet scaled by MU_SCALE) */
+  double u[3];      /* element direction u_i */
+  double F;         /* radial force, damping included, >= 0 */
+  double N;         /* normal load F cos(gamma) */
+  double f[3];      /* total force of the element on the wheel, world frame */
+} sk_contact;
+
+/* Per disc results of a step. */
+typedef struct {
+  int first, count;   /* its contacts: contact[first .. first+count-1], ordered by index */
+  double load;        /* sum of N_i */
+  double n[3];        /* unit contact normal of the disc (force-weighted) */
+  double rolling_radius;
+  double s, alpha;    /* slip ratio and slip angle used for the friction */
+  int sliding;
+} sk_disc_result;
+
+/* How elements are searched: the fast path culls and uses the grid search
+ * of tyre_contact.c; the reference path raycasts every element from its
+ * disc centre with skog_terrain_raycast. Both must give the same forces
+ * (test_tyre_fastpath.c). */
+enum { SK_TYRE_PATH_FAST = 0, SK_TYRE_PATH_REFERENCE = 1 };
+
+struct skog_tyre {
+  struct skog_tyre_params p; /* the copy create was given */
+  int nd, ne;                /* discs, elements per disc */
+  double k1, k2, k, c_r;     /* per-element constants after the rescaling of §4 */
+  double element_area;       /* A_e after rescaling */
+  double s_sat, q_sat;       /* where the slip states stop winding up (tyre_slip.c) */
+  int path;                  /* SK_TYRE_PATH_* */
+
+  double *cphi, *sphi;       /* element i at phi_i = i 2 pi / N from straight down */
+  sk_disc *disc;
+
+  /* State carried from step to step, per disc (§9). */
+  double *state_s, *state_q; /* slip ratio and tan(slip angle) states */
+
+  /* Results of the last step (for the accessors and the next step). */
+  sk_wheel_frame frame;      /* the last step's wheel */
+  double *defl;              /* nd * ne: deflection, 0 when not in contact */
+  int *contact_of;           /* nd * ne: index into contact[], or -1 */
+  sk_contact *contact;       /* capacity nd * ne */
+  int ncontact;
+  sk_disc_result *dres;      /* nd */
+  int stepped;               /* a step has filled the results */
+  int searched;              /* elements whose ray was searched in the last step */
+};
+
+/* --- tyre_ring.c -------------------------------------------------------- */
+
+/* The frame of §1 from a wheel state whose fields are finite. Returns 0 if
+ * the axis is (numerically) zero. */
+int sk_wheel_frame_init(sk_wheel_frame *f, const skog_wheel_state *w);
+
+/* Direction u_i and disc centre c_j of element (j, i). */
+void sk_element_dir(const skog_tyre *t, const sk_wheel_frame *f, int i, double u[3]);
+void sk_disc_centre(const skog_tyre *t, const sk_wheel_frame *f, int j, double c[3]);
+
+/* Finds every element's deflection (§3) and fills t->defl, t->contact_of,
+ * t->contact (by disc; within a disc outward from straight down, element
+ * 0, -1 (= N-1), 1, ... in the same order on both paths), t->ncontact and
+ * the first/count of t->dres. Sets SKOG_TYRE_OUTSIDE in *flags when the tyre samples the
+ * ground off the grid. Returns SKOG_OK or a negative code from a callback
+ * terrain. */
+int sk_ring_deflect(skog_tyre *t, const skog_terrain *terrain, const sk_wheel_frame *f,
+                    int *flags);
+
+/* --- tyre_contact.c ------------------------------------------------------- */
+
+/* The first crossing of origin + s dir (dir unit), 0 <= s <= max_s, with a
+ * grid terrain's ground (no obstacles): 1 with *s_hit and the ground sample
+ * there, 0 for none. The same surface and the same first crossing as
+ * skog_terrain_raycast (to about 1e-12 m). */
+int sk_grid_first_crossing(const skog_terrain *terrain, const double origin[3],
+                           const double dir[3], double max_s, double *s_hit,
+                           skog_terrain_point *hit);
+
+/* An upper bound of the ground height (obstacles included) over the
+ * rectangle centre + s h + l g, |s| <= hs, |l| <= hl (h, g horizontal unit
+ * vectors, orthogonal). +INFINITY when none is known (callback terrain). */
+double sk_height_bound(const skog_terrain *terrain, const double centre[2], const double h[2],
+                       const double g[2], double hs, double hl);
+
+/* --- tyre_force.c ------------------------------------------------------- */
+
+/* Radial forces of every contact (2)-(4), clamped, with the radial damper,
+ * and the normal loads N_i (16). */
+void sk_ring_radial_forces(skog_tyre *t, const sk_wheel_frame *f);
+
+/* --- tyre_slip.c -------------------------------------------------------- */
+
+/* mu(s)/mu0 of (14), odd in s. */
+double sk_mu_longitudinal(double a, double b, double s);
+/* |F_y| / (mu0 N) of (29): 1 - exp(-K |alpha|). */
+double sk_mu_lateral(double K, double alpha);
+/* Weber's friction cake (30) per unit mu0 N: the force coefficients along
+ * t_x and t_y for slip s and slip angle alpha. Returns R / (mu0 N). */
+double sk_friction_cake(double a, double b, double K, double s, double alpha, double *cx,
+                        double *cy);
+/* The peak of mu(s)/mu0 of (14) and where it is. */
+double sk_mu_longitudinal_peak(double a, double b, double *s_peak);
+
+/* Advances the slip states of one disc by dt (§9, implicit) and returns
+ * the slip and slip angle the friction uses. V: circumferential speed,
+ * v, vy: the disc centre's velocity along t_x and t_y. */
+void sk_slip_advance(const skog_tyre *t, double *state_s, double *state_q, double V, double v,
+                     double vy, double dt, double *s_out, double *alpha_out);
+
+/* Rolling radius, slip and friction of every disc in contact; adds the
+ * friction to each contact's force. Advances the slip states. */
+void sk_ring_friction(skog_tyre *t, const sk_wheel_frame *f, double dt);
+
+/* --- tyre_area.c -------------------------------------------------------- */
+
+/* Area of the super-ellipse |x/a|^n + |y/b|^n <= 1: 4ab G(1+1/n)^2 / G(1+2/n). */
+double sk_superellipse_area(double a, double b, double n);
+/* The flat-ground footprint of (37)-(39) at centre deflection delta. */
+double sk_tyre_area_superellipse(const skog_tyre *t, double delta);
+/* The element-count area of (40)-(42). */
+double sk_tyre_area_elements(const skog_tyre *t);
+
+/* --- tyre.c --------------------------------------------------------------- */
+
+/* Chooses the search path (SK_TYRE_PATH_*); for tests and benches. */
+void sk_tyre_set_path(skog_tyre *t, int path);
+
+#endif

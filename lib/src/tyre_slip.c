@@ -1,0 +1,192 @@
+/* Slip and friction (model.md §6-9): each disc's rolling radius (12), its
+ * slip ratio and slip angle as relaxed states, the longitudinal curve (14),
+ * the lateral curve (29), Weber's friction cake (30), and the friction force
+ * of every element in contact.
+ *
+ * The states follow
+ *   sigma_x ds/dt + V_ref s = V - v,  sigma_y dq/dt + V_ref q = v_y,
+ *   V_ref = max(|V|, |v|),  alpha = atan(q),
+ * integrated by backward Euler, which is stable for any dt V_ref / sigma.
+ * At speed their steady state is the slip of §6 and the angle of §7; at
+ * standstill they integrate the slip displacement (a tangential spring).
+ * Relaxing q = tan(alpha) rather than alpha makes the steady state exactly
+ * alpha = atan2(v_y, V_ref). No division by a speed appears anywhere. */
+#include <math.h>
+
+#include "tyre_internal.h"
+
+static double dot3(const double a[3], const double b[3]) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+static void cross3(const double a[3], const double b[3], double out[3]) {
+  double x = a[1] * b[2] - a[2] * b[1];
+  double y = a[2] * b[0] - a[0] * b[2];
+  double z = a[0] * b[1] - a[1] * b[0];
+  out[0] = x, out[1] = y, out[2] = z;
+}
+
+static int normalize3(double v[3]) {
+  double len = sqrt(dot3(v, v));
+  if (!(len > 1e-300) || !isfinite(len)) return 0;
+  v[0] /= len, v[1] /= len, v[2] /= len;
+  return 1;
+}
+
+double sk_mu_longitudinal(double a, double b, double s) {
+  double m = fabs(s);
+  double mu = 1.0 - a * m - exp(-b * m);
+  if (!(mu > 0)) return 0;
+  return s < 0 ? -mu : mu;
+}
+
+double sk_mu_lateral(double K, double alpha) { return 1.0 - exp(-K * fabs(alpha)); }
+
+double sk_mu_longitudinal_peak(double a, double b, double *s_peak) {
+  double s;
+  if (a > 0 && b > a)
+    s = log(b / a) / b; /* where -a + b exp(-b s) = 0 */
+  else if (a > 0)
+    s = 0; /* the curve never rises above zero */
+  else
+    s = log(100.0) / b; /* rising to 1 without a peak: 99 % of it */
+  if (s_peak) *s_peak = s;
+  return sk_mu_longitudinal(a, b, s);
+}
+
+double sk_friction_cake(double a, double b, double K, double s, double alpha, double *cx,
+                        double *cy) {
+  double kappa = hypot(s, alpha);
+  if (!(kappa > 0)) {
+    *cx = *cy = 0;
+    return 0;
+  }
+  double cs = s / kappa, ca = alpha / kappa;
+  /* R / (mu0 N): the two curves blended by the direction of slip. */
+  double R = cs * cs * sk_mu_longitudinal(a, b, kappa) + ca * ca * sk_mu_lateral(K, kappa);
+  *cx = R * cs;
+  *cy = -R * ca;
+  return R;
+}
+
+void sk_slip_advance(const skog_tyre *t, double *state_s, double *state_q, double V, double v,
+                     double vy, double dt, double *s_out, double *alpha_out) {
+  const double sx = t->p.relaxation_length_x, sy = t->p.relaxation_length_y;
+  const double vref = fmax(fabs(V), fabs(v));
+  double s_old = *state_s, q_old = *state_q;
+  double s = (s_old + dt / sx * (V - v)) / (1.0 + dt * vref / sx);
+  double q = (q_old + dt / sy * vy) / (1.0 + dt * vref / sy);
+
+  /* No wind-up: beyond where the friction saturates a larger state only
+   * stores slip that would have to be undone before the tyre grips again.
+   * At speed the steady state (V - v)/V_ref may lie beyond (a locked
+   * wheel), so the limit is the larger of the two. */
+  const double floor_speed = fmax(vref, t->p.v_min);
+  double lim_s = fmax(t->s_sat, fabs(V - v) / floor_speed);
+  double lim_q = fmax(t->q_sat, fabs(vy) / floor_speed);
+  if (s > lim_s) s = lim_s;
+  if (s < -lim_s) s = -lim_s;
+  if (q > lim_q) q = lim_q;
+  if (q < -lim_q) q = -lim_q;
+  *state_s = s;
+  *state_q = q;
+
+  /* The tangential damper of the spring the states make at standstill: a
+   * Kelvin-Voigt term C_TANGENTIAL sigma ds/dt on each state. In a steady
+   * state it is zero, so the curves of (14) and (29) are untouched. */
+  const double ct = t->p.c_tangential;
+  double s_eff = s + ct * sx * (s - s_old) / dt;
+  double q_eff = q + ct * sy * (q - q_old) / dt;
+  *s_out = s_eff;
+  *alpha_out = atan(q_eff);
+}
+
+/* t_x = normalize(x_w - (x_w.n) n), t_y = n x t_x (§6). Against a wall
+ * facing straight along x_w the projection vanishes; z_p's takes over. */
+static void ground_tangents(const sk_wheel_frame *f, const double n[3], double tx[3],
+                            double ty[3]) {
+  double xn = dot3(f->x, n);
+  for (int k = 0; k < 3; k++) tx[k] = f->x[k] - xn * n[k];
+  if (!normalize3(tx)) {
+    double zn = dot3(f->zp, n);
+    for (int k = 0; k < 3; k++) tx[k] = f->zp[k] - zn * n[k];
+    if (!normalize3(tx)) tx[0] = 1, tx[1] = tx[2] = 0;
+  }
+  cross3(n, tx, ty);
+}
+
+void sk_ring_friction(skog_tyre *t, const sk_wheel_frame *f, double dt) {
+  const double a = t->p.slip_a, b = t->p.slip_b, K = t->p.lateral_k;
+  for (int j = 0; j < t->nd; j++) {
+    sk_disc_result *dr = &t->dres[j];
+    dr->load = 0;
+    dr->rolling_radius = t->disc[j].r;
+    dr->s = dr->alpha = 0;
+    dr->sliding = 0;
+    dr->n[0] = dr->n[1] = 0, dr->n[2] = 1;
+    if (dr->count == 0) {
+      /* Lifted off: the tread's deformation is gone. */
+      t->state_s[j] = t->state_q[j] = 0;
+      continue;
+    }
+    sk_contact *cs = t->contact + dr->first;
+    double nsum[3] = {0, 0, 0}, load = 0;
+    for (int k = 0; k < dr->count; k++) {
+      load += cs[k].N;
+      for (int m = 0; m < 3; m++) nsum[m] += cs[k].F * cs[k].n[m];
+    }
+    if (!normalize3(nsum)) {
+      for (int m = 0; m < 3; m++) nsum[m] = 0;
+      for (int k = 0; k < dr->count; k++)
+        for (int m = 0; m < 3; m++) nsum[m] += cs[k].n[m];
+      if (!normalize3(nsum)) nsum[0] = nsum[1] = 0, nsum[2] = 1;
+    }
+    for (int m = 0; m < 3; m++) dr->n[m] = nsum[m];
+    dr->load = load;
+
+    /* (12): the mean loaded length of the contact elements, projected on
+     * the contact normal within the wheel plane. On level ground that
+     * projection is sin(theta_i) as in (12); on a slope or a stone flank it
+     * is still the distance from the disc centre towards the ground. */
+    double np[3], na = dot3(nsum, f->a);
+    for (int m = 0; m < 3; m++) np[m] = nsum[m] - na * f->a[m];
+    if (!normalize3(np))
+      for (int m = 0; m < 3; m++) np[m] = f->zp[m];
+    const double r = t->disc[j].r;
+    double rr = 0;
+    for (int k = 0; k < dr->count; k++) rr += (r - cs[k].d) * -dot3(cs[k].u, np);
+    rr /= dr->count;
+    if (rr < 0) rr = 0;
+    dr->rolling_radius = rr;
+
+    /* The disc centre's velocity along the disc's ground tangents. */
+    double tx[3], ty[3], cvel[3], off[3];
+    for (int m = 0; m < 3; m++) off[m] = t->disc[j].y * f->a[m];
+    cross3(f->w, off, cvel);
+    for (int m = 0; m < 3; m++) cvel[m] += f->v[m];
+    ground_tangents(f, nsum, tx, ty);
+    double v = dot3(cvel, tx), vy = dot3(cvel, ty), V = f->spin * rr;
+
+    double s, alpha;
+    sk_slip_advance(t, &t->state_s[j], &t->state_q[j], V, v, vy, dt, &s, &alpha);
+    dr->s = s;
+    dr->alpha = alpha;
+    double cx, cy;
+    sk_friction_cake(a, b, K, s, alpha, &cx, &cy);
+    /* Sliding: the slip lies beyond where the curves saturate (the peak of
+     * (14), 95 % of the limit of (29)), blended by the slip's direction as
+     * an ellipse; the same points bound the states' wind-up. */
+    double es = s / t->s_sat, ea = alpha / atan(t->q_sat);
+    dr->sliding = es * es + ea * ea >= 1;
+
+    /* Each element's friction lies in its own tangent plane (§6). */
+    const double mu_scale = t->p.mu_scale;
+    for (int k = 0; k < dr->count; k++) {
+      sk_contact *c = &cs[k];
+      double etx[3], ety[3];
+      ground_tangents(f, c->n, etx, ety);
+      double g = mu_scale * c->mu * c->N;
+      for (int m = 0; m < 3; m++) c->f[m] += g * (cx * etx[m] + cy * ety[m]);
+    }
+  }
+}

@@ -1,0 +1,118 @@
+/* Speed of skog_tyre_step for the default tyre (5 discs x 72 elements):
+ * on flat ground (an analytic plane and a flat bicubic grid) and on a
+ * stony bicubic grid, rolling at 1 m/s with dt = 1 ms. Prints microseconds
+ * per step, elements per second (all 360, the rate at which the ring is
+ * evaluated), how many element rays were searched and how many touched,
+ * and the same for the reference path (every element raycast) for scale.
+ * Asserts nothing about time. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+
+#include "skog/skog.h"
+#include "tyre_internal.h"
+
+static double now(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* A deterministic generator, so that every run sees the same stones. */
+static double uniform(unsigned long *state) {
+  *state = *state * 6364136223846793005UL + 1442695040888963407UL;
+  return (double)(*state >> 11) / 9007199254740992.0;
+}
+
+/* 24 m x 4 m at 2 cm: a flat base with stones (paraboloids of radius
+ * 5-15 cm, 2-8 cm high), about 6 per square metre. */
+static skog_terrain *stony_grid(int flat) {
+  const size_t nx = 1201, ny = 201;
+  const double dx = 0.02;
+  double *z = calloc(nx * ny, sizeof *z);
+  if (!z) return NULL;
+  unsigned long seed = 12345;
+  int stones = flat ? 0 : (int)(6 * 24 * 4);
+  for (int k = 0; k < stones; k++) {
+    double cx = 24 * uniform(&seed), cy = 4 * uniform(&seed);
+    double R = 0.05 + 0.10 * uniform(&seed), H = 0.02 + 0.06 * uniform(&seed);
+    long i0 = (long)((cx - R) / dx), i1 = (long)((cx + R) / dx) + 1;
+    long j0 = (long)((cy - R) / dx), j1 = (long)((cy + R) / dx) + 1;
+    for (long j = j0 < 0 ? 0 : j0; j <= j1 && j < (long)ny; j++)
+      for (long i = i0 < 0 ? 0 : i0; i <= i1 && i < (long)nx; i++) {
+        double x = (double)i * dx - cx, y = (double)j * dx - cy, rr = (x * x + y * y) / (R * R);
+        if (rr < 1) {
+          double h = H * (1 - rr);
+          if (h > z[(size_t)j * nx + (size_t)i]) z[(size_t)j * nx + (size_t)i] = h;
+        }
+      }
+  }
+  skog_grid_desc d = SKOG_GRID_DESC_INIT;
+  d.nx = nx, d.ny = ny, d.dx = dx, d.dy = dx, d.z = z;
+  skog_terrain *t = NULL;
+  skog_error err;
+  if (skog_terrain_create_grid(&d, &t, &err) != SKOG_OK) fprintf(stderr, "%s\n", err.message);
+  free(z);
+  return t;
+}
+
+static void run(const char *name, skog_tyre *tyre, const skog_terrain *terrain, int path,
+                int steps) {
+  sk_tyre_set_path(tyre, path);
+  skog_tyre_reset(tyre);
+  skog_wheel_state w = SKOG_WHEEL_STATE_INIT;
+  skog_tyre_output o = SKOG_TYRE_OUTPUT_INIT;
+  const double dt = 1e-3, speed = 1.0, r0 = 0.6666;
+  w.centre[0] = 1.0, w.centre[1] = 2.0, w.centre[2] = r0 - 0.05;
+  w.velocity[0] = speed;
+  w.angular_velocity[1] = speed / (r0 - 0.05);
+  long searched = 0, touching = 0;
+  double fz = 0;
+  double t0 = now();
+  for (int k = 0; k < steps; k++) {
+    w.centre[0] = 1.0 + speed * dt * k;
+    if (skog_tyre_step(tyre, terrain, &w, dt, &o) != SKOG_OK) {
+      fprintf(stderr, "step failed\n");
+      exit(1);
+    }
+    searched += tyre->searched;
+    touching += o.elements_in_contact;
+    fz += o.fz;
+  }
+  double us = (now() - t0) / steps * 1e6;
+  size_t n = skog_tyre_element_count(tyre);
+  printf("  %-34s %-9s %8.2f us/step %7.1f M elements/s  %5.1f searched, %4.1f in contact"
+         " (mean Fz %.0f N)\n",
+         name, path == SK_TYRE_PATH_FAST ? "fast" : "reference", us, (double)n / us,
+         (double)searched / steps, (double)touching / steps, fz / steps);
+}
+
+int main(void) {
+  skog_tyre_params *p = NULL;
+  skog_tyre *tyre = NULL;
+  skog_error err;
+  if (skog_tyre_params_default(&p, &err) != SKOG_OK || skog_tyre_create(p, &tyre, &err) != SKOG_OK) {
+    fprintf(stderr, "%s\n", err.message);
+    return 1;
+  }
+  skog_terrain *plane = NULL, *flat = stony_grid(1), *stony = stony_grid(0);
+  skog_terrain_create_plane(0, 0, 0, 0.8, &plane, &err);
+  if (!plane || !flat || !stony) return 1;
+  printf("default tyre: %zu elements, dt 1 ms, 1 m/s, centre 5 cm below the free radius\n",
+         skog_tyre_element_count(tyre));
+  const int steps = 20000;
+  run("flat plane", tyre, plane, SK_TYRE_PATH_FAST, steps);
+  run("flat grid (2 cm, bicubic)", tyre, flat, SK_TYRE_PATH_FAST, steps);
+  run("stony grid (2 cm, bicubic)", tyre, stony, SK_TYRE_PATH_FAST, steps);
+  run("flat grid (2 cm, bicubic)", tyre, flat, SK_TYRE_PATH_REFERENCE, steps / 10);
+  run("stony grid (2 cm, bicubic)", tyre, stony, SK_TYRE_PATH_REFERENCE, steps / 10);
+  skog_terrain_set_interpolation(stony, SKOG_INTERP_BILINEAR);
+  run("stony grid (2 cm, bilinear)", tyre, stony, SK_TYRE_PATH_FAST, steps);
+  skog_tyre_free(tyre);
+  skog_tyre_params_free(p);
+  skog_terrain_free(plane);
+  skog_terrain_free(flat);
+  skog_terrain_free(stony);
+  return 0;
+}
