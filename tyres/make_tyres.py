@@ -265,7 +265,7 @@ def tir_text(t):
     w("[TRANSIENT]")
     kv("RELAXATION_LENGTH_X", "0.30", "RECONSTRUCTED: about the contact half-length at 5 cm")
     kv("RELAXATION_LENGTH_Y", "0.50", "RECONSTRUCTED: longer than sigma_x, as on pneumatic tyres")
-    kv("C_TANGENTIAL", "0.05", "RECONSTRUCTED: damping ratio ~0.1 of the standstill spring")
+    kv("C_TANGENTIAL", "0.2", "RECONSTRUCTED: damping ratio ~0.4 of the standstill spring: settles within ~1 s")
     kv("V_MIN", "0.05", "RECONSTRUCTED: a quarter of the slowest working speed, 0.2 m/s")
     w("[CONTACT_AREA]")
     kv("SUPERELLIPSE_N", "3.0", "RECONSTRUCTED: between ellipse (2) and rectangle")

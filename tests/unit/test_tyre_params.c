@@ -523,7 +523,7 @@ static void units_convert_to_si(void **state) {
       "LATERAL_K = 0.087266462599716474     $ 1/degree = 5 1/rad\n"
       "[TRANSIENT]\n"
       "V_MIN = 50                           $ mm/s\n"
-      "C_TANGENTIAL = 5e-5                  $ s/mm = 0.05 s/m\n"
+      "C_TANGENTIAL = 2e-4                  $ s/mm = 0.2 s/m\n"
       "RELAXATION_LENGTH_X = 300\n"
       "RELAXATION_LENGTH_Y = 500\n"
       "[CONTACT_AREA]\n"

@@ -21,19 +21,13 @@ static void braked_wheel_holds_on_a_slope(void **state) {
    * states, so at first nothing holds it along the slope: it slides until
    * the states (a tangential spring of ~300 kN/m here) take up m g sin 20,
    * about 3 cm, and rings down at ~11 rad/s with the damping ratio of
-   * about 0.1 that C_TANGENTIAL gives (docs/formats/tyre.md).
+   * about 0.4 that the default C_TANGENTIAL gives (docs/formats/tyre.md).
    *
    * Creep is the slow drift of a parked wheel, so it is measured once the
-   * start is over: the displacement along the slope from t = 10 s to
-   * t = 70 s, 60 s of parking. Held means below 1 mm; the wheel must also
-   * be nearly at rest by then (below 0.1 mm/s).
-   *
-   * Why not from t = 2 s: with the default C_TANGENTIAL the ringing of the
-   * start still has ~3 mm amplitude at 2 s, and while it lasts the lag's
-   * V_ref s term (V_ref = |v| of the ringing) lets the spring give a
-   * little each cycle: the rest position moves ~1.7 mm further down
-   * between 2 s and 6 s, then never again. The test prints that figure.
-   * (With C_TANGENTIAL = 0.2 s/m, a damping ratio of ~0.4, it is 0.001 mm.) */
+   * start is over: the displacement along the slope from t = 2 s to
+   * t = 62 s, 60 s of parking. Held means below 1 mm; the wheel must also
+   * be nearly at rest after 10 s (below 0.1 mm/s). The figure from 10 s to
+   * 70 s is printed beside it. */
   const double slope = 20 * PI / 180, m = 2500, g0 = 9.81, dt = 1e-3;
   skog_terrain *g = NULL;
   skog_error err;
@@ -75,12 +69,12 @@ static void braked_wheel_holds_on_a_slope(void **state) {
       if (o.flags & SKOG_TYRE_SLIDING) sliding++;
     }
     if (k == 70000) {
-      double creep = s - s_at_10;
-      print_message("parked on 20 deg: rests %.2f mm down the slope; creep from 10 s to 70 s "
+      double creep = s_at_62 - s_at_2;
+      print_message("parked on 20 deg: rests %.2f mm down the slope; creep from 2 s to 62 s "
                     "%.2e mm, speed after 10 s below %.1e m/s, |F_t|/F_n %.4f (tan 20 = %.4f); "
-                    "from 2 s to 62 s (ring-down included) %.3f mm\n",
+                    "from 10 s to 70 s %.2e mm\n",
                     -1e3 * s, 1e3 * creep, vmax_late, peak_ratio, tan(slope),
-                    1e3 * (s_at_62 - s_at_2));
+                    1e3 * (s - s_at_10));
       assert_true(fabs(creep) < 1e-3);
       assert_true(vmax_late < 1e-4); /* what is left of the ringing at 10 s */
       assert_true(s < 0 && s > -0.05); /* it took up the load a little way down */
@@ -130,10 +124,14 @@ static void start_from_rest_stays_within_friction(void **state) {
 static void large_steps_stay_stable(void **state) {
   (void)state;
   /* The implicit slip states: steps of 0.1 s at 10 m/s (dt V / sigma ~ 3)
-   * converge to the steady slip without overshoot or sign flips. */
+   * converge to the steady slip without overshoot or sign flips. This is
+   * the lag's integration alone, so the tangential damper is off: its
+   * Kelvin-Voigt term C_TANGENTIAL sigma ds/dt adds to the reported slip
+   * a rate that, over one coarse step, overshoots by design. */
   const double r0 = param("UNLOADED_RADIUS");
   skog_terrain *g = flat_plane(0.8);
-  skog_tyre *t = tyre_with(NULL, 0);
+  const tyre_key undamped[] = {{"C_TANGENTIAL", 0}};
+  skog_tyre *t = tyre_with(undamped, 1);
   skog_wheel_state w = wheel_at(0, 0, r0 - 0.05);
   w.velocity[0] = 10, w.angular_velocity[1] = 0.9 * 10 / (r0 - 0.05);
   double prev = 0;
