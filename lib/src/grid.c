@@ -25,8 +25,9 @@ int sk_grid_alloc_layers(sk_grid *g, size_t nx, size_t ny, skog_error *err) {
   if (nx > SK_GRID_MAX_NODES / ny)
     return sk_fail(err, SKOG_ERANGE, "grid of %zu x %zu nodes is larger than the limit of %zu nodes",
                    nx, ny, SK_GRID_MAX_NODES);
-  size_t n = nx * ny;
-  double *block = malloc(5 * n * sizeof *block);
+  size_t n = nx * ny, nbx = (nx + SK_GRID_BLOCK - 1) / SK_GRID_BLOCK;
+  /* Five layers, then the two row-block maxima (1/8 of a layer each). */
+  double *block = malloc((5 * n + 2 * nbx * ny) * sizeof *block);
   if (!block) return sk_fail(err, SKOG_ENOMEM, "out of memory for a grid of %zu nodes", n);
   g->nx = nx;
   g->ny = ny;
@@ -35,6 +36,9 @@ int sk_grid_alloc_layers(sk_grid *g, size_t nx, size_t ny, skog_error *err) {
   g->dzdy = block + 2 * n;
   g->mu = block + 3 * n;
   g->d2zdxdy = block + 4 * n;
+  g->nbx = nbx;
+  g->block_top_linear = block + 5 * n;
+  g->block_top_cubic = block + 5 * n + nbx * ny;
   return SKOG_OK;
 }
 
@@ -76,6 +80,20 @@ void sk_grid_derive(sk_grid *g, int derive_slopes) {
   }
   g->zmin = lo;
   g->zmax = hi;
+  /* The row-block maxima of the height bounds (tyre_contact.c). */
+  for (size_t j = 0; j < ny; j++)
+    for (size_t b = 0; b < g->nbx; b++) {
+      size_t k0 = j * nx + b * SK_GRID_BLOCK, k1 = k0 + SK_GRID_BLOCK;
+      if (k1 > (j + 1) * nx) k1 = (j + 1) * nx;
+      double ml = -INFINITY, mc = -INFINITY;
+      for (size_t k = k0; k < k1; k++) {
+        double vc = sk_grid_node_top_cubic(g, k);
+        ml = g->z[k] > ml ? g->z[k] : ml;
+        mc = vc > mc ? vc : mc;
+      }
+      g->block_top_linear[j * g->nbx + b] = ml;
+      g->block_top_cubic[j * g->nbx + b] = mc;
+    }
 }
 
 static int check_layer(const double *v, size_t n, const char *layer, double limit,

@@ -3,6 +3,7 @@
 #ifndef SK_TERRAIN_IMPL_H
 #define SK_TERRAIN_IMPL_H
 
+#include <math.h>
 #include <stddef.h>
 
 #include "obstacle.h"
@@ -35,7 +36,27 @@ typedef struct {
   int cross_given; /* d2zdxdy came from the caller, not from differences */
   double mu_default;
   double zmin, zmax; /* height range of the nodes (bounds for raycasts) */
+  /* Row-block maxima, built at creation (sk_grid_derive) so that the tyre's
+   * height bounds cost a few loads: block b of node row j holds the largest
+   * sk_grid_node_top_* over nodes SK_GRID_BLOCK b .. SK_GRID_BLOCK b + 7 of
+   * that row. nbx blocks a row, ny rows, in the layers' allocation. */
+  size_t nbx;
+  double *block_top_linear, *block_top_cubic;
 } sk_grid;
+
+#define SK_GRID_BLOCK 8
+
+/* What a node contributes to an upper bound of the patches of the cells it
+ * is a corner of: its height (bilinear), or its height plus the largest
+ * shares of its slopes in the cell's Bezier control points (bicubic:
+ * patch_bernstein.c, z + (dx|z_x| + dy|z_y|)/3 + dx dy |z_xy|/9). One
+ * definition, so that the block maxima and a node-by-node scan agree to the
+ * bit. */
+static inline double sk_grid_node_top_cubic(const sk_grid *g, size_t k) {
+  const double cx = g->dx / 3.0, cy = g->dy / 3.0, cxy = g->dx * g->dy / 9.0;
+  return g->z[k] + cx * fabs(g->dzdx[k]) + cy * fabs(g->dzdy[k]) +
+         cxy * fabs(g->d2zdxdy[k]);
+}
 
 struct skog_terrain {
   enum sk_terrain_kind kind;

@@ -8,7 +8,9 @@
  * property the patch never exceeds the largest over its corners of
  *   z + (dx |z_x| + dy |z_y|)/3 + dx dy |z_xy|/9,
  * and a bilinear patch never exceeds its largest corner. Outside the grid
- * the height is edge-held, so the edge cells bound it too. */
+ * the height is edge-held, so the edge cells bound it too. The maxima of
+ * those node values over blocks of SK_GRID_BLOCK nodes of a row are built
+ * at grid creation (grid.c), so a bound over a row costs a load a block. */
 #include <float.h>
 #include <limits.h>
 #include <math.h>
@@ -18,14 +20,13 @@
 #include "terrain_impl.h"
 #include "tyre_internal.h"
 
-/* The bound of the nodes k0..k1 (consecutive in memory, one grid row):
- * two accumulators, no calls, so that the loop runs at a few instructions
- * a node. */
-static double run_bound(const sk_grid *g, int bicubic, size_t k0, size_t k1) {
-  const double *z = g->z;
+/* The bound of nodes k0..k1 (consecutive in memory, one grid row), node
+ * by node: two accumulators, no calls. */
+static double node_run_bound(const sk_grid *g, int bicubic, size_t k0, size_t k1) {
   double m0 = -INFINITY, m1 = -INFINITY;
   size_t k = k0;
   if (!bicubic) {
+    const double *z = g->z;
     for (; k + 1 <= k1; k += 2) {
       m0 = z[k] > m0 ? z[k] : m0;
       m1 = z[k + 1] > m1 ? z[k + 1] : m1;
@@ -33,17 +34,42 @@ static double run_bound(const sk_grid *g, int bicubic, size_t k0, size_t k1) {
     if (k == k1) m0 = z[k] > m0 ? z[k] : m0;
     return m0 > m1 ? m0 : m1;
   }
-  const double *zx = g->dzdx, *zy = g->dzdy, *zxy = g->d2zdxdy;
-  const double cx = g->dx / 3.0, cy = g->dy / 3.0, cxy = g->dx * g->dy / 9.0;
   for (; k + 1 <= k1; k += 2) {
-    double v0 = z[k] + cx * fabs(zx[k]) + cy * fabs(zy[k]) + cxy * fabs(zxy[k]);
-    double v1 = z[k + 1] + cx * fabs(zx[k + 1]) + cy * fabs(zy[k + 1]) + cxy * fabs(zxy[k + 1]);
+    double v0 = sk_grid_node_top_cubic(g, k), v1 = sk_grid_node_top_cubic(g, k + 1);
     m0 = v0 > m0 ? v0 : m0;
     m1 = v1 > m1 ? v1 : m1;
   }
   if (k == k1) {
-    double v0 = z[k] + cx * fabs(zx[k]) + cy * fabs(zy[k]) + cxy * fabs(zxy[k]);
+    double v0 = sk_grid_node_top_cubic(g, k);
     m0 = v0 > m0 ? v0 : m0;
+  }
+  return m0 > m1 ? m0 : m1;
+}
+
+/* The bound of nodes i0..i1 of node row j: the row-block maxima of
+ * sk_grid_derive for the blocks wholly inside, node by node at the two
+ * ends. The same maximum over the same nodes as a plain scan, to the bit. */
+static double run_bound(const sk_grid *g, int bicubic, size_t j, size_t i0, size_t i1) {
+  const size_t B = SK_GRID_BLOCK, base = j * g->nx;
+  size_t b0 = (i0 + B - 1) / B;           /* first block starting at or after i0 */
+  size_t b1 = (i1 + 1) / B;               /* blocks b0 .. b1-1 end at or before i1 */
+  if (i1 == g->nx - 1) b1 = g->nbx;       /* the row's last block may be short */
+  if (b1 <= b0) return node_run_bound(g, bicubic, base + i0, base + i1);
+  const double *bt = (bicubic ? g->block_top_cubic : g->block_top_linear) + j * g->nbx;
+  double m0 = -INFINITY, m1 = -INFINITY;
+  size_t b = b0;
+  for (; b + 1 < b1; b += 2) {
+    m0 = bt[b] > m0 ? bt[b] : m0;
+    m1 = bt[b + 1] > m1 ? bt[b + 1] : m1;
+  }
+  if (b < b1) m0 = bt[b] > m0 ? bt[b] : m0;
+  if (i0 < b0 * B) {
+    double v = node_run_bound(g, bicubic, base + i0, base + b0 * B - 1);
+    m0 = v > m0 ? v : m0;
+  }
+  if (b1 * B <= i1) {
+    double v = node_run_bound(g, bicubic, base + b1 * B, base + i1);
+    m1 = v > m1 ? v : m1;
   }
   return m0 > m1 ? m0 : m1;
 }
@@ -98,8 +124,7 @@ static double grid_bound(const sk_grid *g, int bicubic, const double p[2], const
     }
     long i0 = clamp_floor(xa - wx, nx), i1 = clamp_floor(xb + wx, nx) + 1;
     if (i1 > nx - 1) i1 = nx - 1;
-    size_t base = (size_t)j * g->nx;
-    double v = run_bound(g, bicubic, base + (size_t)i0, base + (size_t)i1);
+    double v = run_bound(g, bicubic, (size_t)j, (size_t)i0, (size_t)i1);
     best = v > best ? v : best;
   }
   return best;
@@ -146,6 +171,14 @@ double sk_height_bound(const skog_terrain *terrain, const double centre[2], cons
  * grid at every iteration. One sample at the end reports the ground there. */
 
 #define NB (SK_SEG_DEGREE + 1)
+
+/* The patch evaluations run several times per element ray: inlined, the
+ * basis arrays live in registers (2-3x fewer instructions than a call). */
+#if defined(__GNUC__) || defined(__clang__)
+#define SK_HOT static inline __attribute__((always_inline))
+#else
+#define SK_HOT static inline
+#endif
 #define SUBDIV_MAX_DEPTH 40
 #define SUBDIV_BUDGET 256
 
@@ -293,7 +326,7 @@ static double axis_local(const sk_axis *a, double t, size_t cell) {
 }
 
 /* The cubic Bernstein basis at t and its derivative. */
-static void cubic_basis(double t, double B[4], double D[4]) {
+SK_HOT void cubic_basis(double t, double B[4], double D[4]) {
   double m = 1 - t;
   B[0] = m * m * m, B[1] = 3 * t * m * m, B[2] = 3 * t * t * m, B[3] = t * t * t;
   D[0] = -3 * m * m, D[1] = 3 * m * m - 6 * t * m, D[2] = 6 * t * m - 3 * t * t, D[3] = 3 * t * t;
@@ -301,7 +334,7 @@ static void cubic_basis(double t, double B[4], double D[4]) {
 
 /* The patch of control net c at local (u, v), with its derivatives along
  * u and v (per unit of the local coordinates). */
-static double net_eval(const double c[4][4], double u, double v, double *pu, double *pv) {
+SK_HOT double net_eval(const double c[4][4], double u, double v, double *pu, double *pv) {
   double Bu[4], Du[4], Bv[4], Dv[4];
   cubic_basis(u, Bu, Du);
   cubic_basis(v, Bv, Dv);
@@ -341,15 +374,19 @@ static int cell_crossing(const double c[4][4], double ua, double va, double ub, 
                          double za, double zb, double len, double s_end, double *tau,
                          double deriv[2]) {
   double du = ub - ua, dv = vb - va;
-  /* The derivative nets: d/du has control points 3 (c[a+1][b] - c[a][b]). */
-  double ulo = INFINITY, uhi = -INFINITY, vlo = INFINITY, vhi = -INFINITY;
+  /* The derivative nets: d/du has control points 3 (c[a+1][b] - c[a][b]).
+   * The least rise needs only the one extreme of each that its direction
+   * picks, and the factor 3 after the extreme (rounding is monotone: the
+   * same value). */
+  const double su = du >= 0 ? 1.0 : -1.0, sv = dv >= 0 ? 1.0 : -1.0;
+  double ue = INFINITY, ve = INFINITY; /* least of +-(differences) */
   for (int a = 0; a < 3; a++)
     for (int b = 0; b < 4; b++) {
-      double e = 3 * (c[a + 1][b] - c[a][b]), f = 3 * (c[b][a + 1] - c[b][a]);
-      ulo = e < ulo ? e : ulo, uhi = e > uhi ? e : uhi;
-      vlo = f < vlo ? f : vlo, vhi = f > vhi ? f : vhi;
+      double e = su * (c[a + 1][b] - c[a][b]), f = sv * (c[b][a + 1] - c[b][a]);
+      ue = e < ue ? e : ue;
+      ve = f < ve ? f : ve;
     }
-  double rise_min = (du >= 0 ? du * ulo : du * uhi) + (dv >= 0 ? dv * vlo : dv * vhi);
+  double rise_min = su * du * (3 * ue) + sv * dv * (3 * ve);
   const double tol = (SK_REFINE_TOL + 4.0 * DBL_EPSILON * s_end) / len;
   if ((zb - za) - rise_min < 0) {
     /* gap(tau) = za + (zb - za) tau - P(u(tau), v(tau)), strictly falling. */
@@ -454,7 +491,17 @@ int sk_grid_first_crossing(const skog_terrain *terrain, const double origin[3],
       double zlow = za < zb ? za : zb;
       double c[4][4], top;
       if (mode == SKOG_INTERP_BICUBIC) {
-        top = bicubic_net(g, i, j, c);
+        /* The row-block maxima of the cell's two node rows bound its net
+         * (see the top of this file): most cells the ray passes above cost
+         * these few loads instead of their net. */
+        const double *bt = g->block_top_cubic + j * g->nbx;
+        size_t b0 = i / SK_GRID_BLOCK, b1 = (i + 1) / SK_GRID_BLOCK;
+        double quick = bt[b0] > bt[b0 + g->nbx] ? bt[b0] : bt[b0 + g->nbx];
+        if (b1 != b0) {
+          double q1 = bt[b1] > bt[b1 + g->nbx] ? bt[b1] : bt[b1 + g->nbx];
+          quick = q1 > quick ? q1 : quick;
+        }
+        top = zlow <= quick ? bicubic_net(g, i, j, c) : -INFINITY;
       } else if (zlow <= sk_patch_quick_top(g, i, j, mode)) {
         sk_patch_control_net(g, i, j, mode, c);
         top = -INFINITY;

@@ -1,10 +1,13 @@
 /* Speed of skog_tyre_step for the default tyre (5 discs x 72 elements):
  * on flat ground (an analytic plane and a flat bicubic grid) and on a
- * stony bicubic grid, rolling at 1 m/s with dt = 1 ms. Prints microseconds
- * per step, elements per second (all 360, the rate at which the ring is
- * evaluated), how many element rays were searched and how many touched,
- * and the same for the reference path (every element raycast) for scale.
- * Asserts nothing about time. */
+ * stony grid (bicubic and bilinear), rolling at 1 m/s with dt = 1 ms.
+ * Each line: the fast path's CPU microseconds per step (this thread's CPU
+ * time, one core: wall time wanders on a shared machine), elements per
+ * second (all 360, the rate at which the ring is evaluated), how many
+ * element rays were searched and how many touched; beside it the baseline
+ * measured in the same run, the reference path (every element raycast
+ * with skog_terrain_raycast, no culling), and the ratio. docs/model.md
+ * ("Speed") has the instruction counts. Asserts nothing about time. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -15,7 +18,7 @@
 
 static double now(void) {
   struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
@@ -57,8 +60,13 @@ static skog_terrain *stony_grid(int flat) {
   return t;
 }
 
-static void run(const char *name, skog_tyre *tyre, const skog_terrain *terrain, int path,
-                int steps) {
+typedef struct {
+  double us;       /* CPU microseconds per step */
+  double searched; /* element rays searched per step */
+  double touching; /* elements in contact per step */
+} sk_bench_result;
+
+static sk_bench_result run(skog_tyre *tyre, const skog_terrain *terrain, int path, int steps) {
   sk_tyre_set_path(tyre, path);
   skog_tyre_reset(tyre);
   skog_wheel_state w = SKOG_WHEEL_STATE_INIT;
@@ -68,24 +76,29 @@ static void run(const char *name, skog_tyre *tyre, const skog_terrain *terrain, 
   w.velocity[0] = speed;
   w.angular_velocity[1] = speed / (r0 - 0.05);
   long searched = 0, touching = 0;
-  double fz = 0;
   double t0 = now();
   for (int k = 0; k < steps; k++) {
-    w.centre[0] = 1.0 + speed * dt * k;
+    /* The same stretch of ground on both paths: 2 m, stepped to fit. */
+    w.centre[0] = 1.0 + 2.0 * k / steps;
     if (skog_tyre_step(tyre, terrain, &w, dt, &o) != SKOG_OK) {
       fprintf(stderr, "step failed\n");
       exit(1);
     }
     searched += tyre->searched;
     touching += o.elements_in_contact;
-    fz += o.fz;
   }
-  double us = (now() - t0) / steps * 1e6;
-  size_t n = skog_tyre_element_count(tyre);
-  printf("  %-34s %-9s %8.2f us/step %7.1f M elements/s  %5.1f searched, %4.1f in contact"
-         " (mean Fz %.0f N)\n",
-         name, path == SK_TYRE_PATH_FAST ? "fast" : "reference", us, (double)n / us,
-         (double)searched / steps, (double)touching / steps, fz / steps);
+  sk_bench_result r = {(now() - t0) / steps * 1e6, (double)searched / steps,
+                       (double)touching / steps};
+  return r;
+}
+
+static void line(const char *name, skog_tyre *tyre, const skog_terrain *terrain, int steps) {
+  sk_bench_result f = run(tyre, terrain, SK_TYRE_PATH_FAST, steps);
+  sk_bench_result r = run(tyre, terrain, SK_TYRE_PATH_REFERENCE, steps / 20);
+  double n = (double)skog_tyre_element_count(tyre);
+  printf("  %-28s %7.2f us/step %6.1f M elem/s %5.1f searched %4.1f touching | reference "
+         "%7.1f us/step %5.2f M elem/s | %5.1fx\n",
+         name, f.us, n / f.us, f.searched, f.touching, r.us, n / r.us, r.us / f.us);
 }
 
 int main(void) {
@@ -102,13 +115,12 @@ int main(void) {
   printf("default tyre: %zu elements, dt 1 ms, 1 m/s, centre 5 cm below the free radius\n",
          skog_tyre_element_count(tyre));
   const int steps = 20000;
-  run("flat plane", tyre, plane, SK_TYRE_PATH_FAST, steps);
-  run("flat grid (2 cm, bicubic)", tyre, flat, SK_TYRE_PATH_FAST, steps);
-  run("stony grid (2 cm, bicubic)", tyre, stony, SK_TYRE_PATH_FAST, steps);
-  run("flat grid (2 cm, bicubic)", tyre, flat, SK_TYRE_PATH_REFERENCE, steps / 10);
-  run("stony grid (2 cm, bicubic)", tyre, stony, SK_TYRE_PATH_REFERENCE, steps / 10);
+  printf("  %-28s %s\n", "ground", "fast path (CPU, one core)                          | baseline");
+  line("flat plane", tyre, plane, steps);
+  line("flat grid (2 cm, bicubic)", tyre, flat, steps);
+  line("stony grid (2 cm, bicubic)", tyre, stony, steps);
   skog_terrain_set_interpolation(stony, SKOG_INTERP_BILINEAR);
-  run("stony grid (2 cm, bilinear)", tyre, stony, SK_TYRE_PATH_FAST, steps);
+  line("stony grid (2 cm, bilinear)", tyre, stony, steps);
   skog_tyre_free(tyre);
   skog_tyre_params_free(p);
   skog_terrain_free(plane);

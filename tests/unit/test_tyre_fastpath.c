@@ -117,6 +117,21 @@ static void fast_path_equals_reference(void **state) {
   compare("bilinear grid", linear, 0, 0, -0.2, 0.04);
   compare("grid with a cleat", with_obstacles, 2, 5, -0.2, 0.04);
   compare("callback terrain", callback, 4, 15, 0, 0.05);
+  /* Hub high: only stone tops reach the tips, many of them barely (grazes). */
+  compare("stony grid, grazing (hub high)", grid, 0, 0, -0.2, -0.04);
+  compare("stony grid, grazing, cambered", grid, 3, 12, -0.2, -0.03);
+  /* Rays along grid lines (v = 0 or 1 all the way) and through cell
+   * corners (45 deg on a square grid), centres on nodes. */
+  skog_terrain *lines = grid_of(stones, NULL, 91, 36, -0.6, -0.65, 0.02, 0.8);
+  compare("rays along grid lines", lines, 0, 0, -0.2, 0.04);
+  compare("rays through cell corners", lines, 0, 45, -0.2, 0.04);
+  compare("bilinear, cambered, yawed", linear, 5, 30, -0.2, 0.04);
+  /* Narrower than the tyre, 13 nodes a row (a short last row block): the
+   * footprint reaches past both ends. */
+  skog_terrain *tiny = grid_of(stones, NULL, 13, 9, -0.25, -0.1, 0.04, 0.8);
+  compare("tiny grid, tyre past its ends", tiny, 2, 8, -0.1, 0.05);
+  skog_terrain_free(lines);
+  skog_terrain_free(tiny);
 
   skog_terrain_free(plane);
   skog_terrain_free(slope);
@@ -127,33 +142,74 @@ static void fast_path_equals_reference(void **state) {
   skog_terrain_free(callback);
 }
 
+/* What a node adds to the bound (tyre_contact.c): its height, plus its
+ * slopes' shares of the Bezier control points for bicubic. */
+static double node_top(const skog_grid_desc *d, size_t k, int bicubic) {
+  if (!bicubic) return d->z[k];
+  return d->z[k] + d->dx / 3.0 * fabs(d->dzdx[k]) + d->dy / 3.0 * fabs(d->dzdy[k]) +
+         d->dx * d->dy / 9.0 * fabs(d->d2zdxdy[k]);
+}
+
 static void height_bound_is_an_upper_bound(void **state) {
   (void)state;
   /* sk_height_bound over random rectangles is never below the terrain
-   * sampled densely inside them. */
-  skog_terrain *grid = grid_of(stones, NULL, 181, 71, -0.6, -0.7, 0.01, 0.8);
-  unsigned long seed = 3;
-  for (int k = 0; k < 2000; k++) {
-    double r[6];
-    for (int m = 0; m < 6; m++) {
-      seed = seed * 6364136223846793005UL + 1442695040888963407UL;
-      r[m] = (double)(seed >> 11) / 9007199254740992.0;
-    }
-    double c[2] = {-0.8 + 2.2 * r[0], -0.8 + 1.0 * r[1]}, ang = 2 * PI * r[2];
-    double h[2] = {cos(ang), sin(ang)}, g[2] = {-sin(ang), cos(ang)};
-    double hs = 0.7 * r[3], hl = 0.1 * r[4] * r[4];
-    if (k % 2 == 1) skog_terrain_set_interpolation(grid, SKOG_INTERP_BILINEAR);
-    else skog_terrain_set_interpolation(grid, SKOG_INTERP_BICUBIC);
-    double zb = sk_height_bound(grid, c, h, g, hs, hl);
-    for (int a = 0; a <= 40; a++)
-      for (int b = 0; b <= 4; b++) {
-        double s = hs * (2.0 * a / 40 - 1), l = hl * (2.0 * b / 4 - 1);
-        skog_terrain_point p;
-        skog_terrain_sample(grid, c[0] + s * h[0] + l * g[0], c[1] + s * h[1] + l * g[1], &p);
-        assert_true(p.z <= zb);
+   * sampled densely inside them (edge-held beyond the grid), and, for
+   * rectangles well inside, never above the largest node bound within
+   * three cells of them: the row-block maxima give the bound of the nodes
+   * the rectangle needs, no more (a wrong block would show here). Row
+   * widths 5..181 nodes: no whole block, a short last block, several. */
+  const size_t widths[] = {5, 9, 16, 17, 46, 181};
+  int all_tight = 0;
+  for (size_t w = 0; w < sizeof widths / sizeof widths[0]; w++) {
+    const size_t nx = widths[w], ny = 71;
+    const double h = 1.4 / (double)(nx - 1), x0 = -0.6, y0 = -0.7;
+    skog_terrain *grid = grid_of(stones, NULL, nx, ny, x0, y0, h, 0.8);
+    skog_grid_desc d = SKOG_GRID_DESC_INIT;
+    assert_int_equal(skog_terrain_get_grid(grid, &d), SKOG_OK);
+    unsigned long seed = 3 + w;
+    int tight_checks = 0;
+    for (int k = 0; k < 1000; k++) {
+      double r[6];
+      for (int m = 0; m < 6; m++) {
+        seed = seed * 6364136223846793005UL + 1442695040888963407UL;
+        r[m] = (double)(seed >> 11) / 9007199254740992.0;
       }
+      double c[2] = {-0.8 + 2.2 * r[0], -0.8 + 1.0 * r[1]}, ang = 2 * PI * r[2];
+      double hv[2] = {cos(ang), sin(ang)}, g[2] = {-sin(ang), cos(ang)};
+      double hs = 0.7 * r[3], hl = 0.1 * r[4] * r[4];
+      int bicubic = k % 2 == 0;
+      skog_terrain_set_interpolation(grid, bicubic ? SKOG_INTERP_BICUBIC : SKOG_INTERP_BILINEAR);
+      double zb = sk_height_bound(grid, c, hv, g, hs, hl);
+      for (int a = 0; a <= 40; a++)
+        for (int b = 0; b <= 4; b++) {
+          double s = hs * (2.0 * a / 40 - 1), l = hl * (2.0 * b / 4 - 1);
+          skog_terrain_point p;
+          skog_terrain_sample(grid, c[0] + s * hv[0] + l * g[0], c[1] + s * hv[1] + l * g[1], &p);
+          assert_true(p.z <= zb);
+        }
+      /* Tightness, for rectangles at least 3 cells inside the grid. */
+      double ex = hs * fabs(hv[0]) + hl * fabs(g[0]), ey = hs * fabs(hv[1]) + hl * fabs(g[1]);
+      double margin = 3 * fmax(h, h);
+      if (c[0] - ex < x0 + margin || c[0] + ex > x0 + (double)(nx - 1) * h - margin ||
+          c[1] - ey < y0 + margin || c[1] + ey > y0 + (double)(ny - 1) * h - margin)
+        continue;
+      double best = -INFINITY;
+      for (size_t j = 0; j < ny; j++)
+        for (size_t i = 0; i < nx; i++) {
+          double px = x0 + (double)i * h - c[0], py = y0 + (double)j * h - c[1];
+          double s = px * hv[0] + py * hv[1], l = px * g[0] + py * g[1];
+          if (fabs(s) <= hs + margin && fabs(l) <= hl + margin)
+            best = fmax(best, node_top(&d, j * nx + i, bicubic));
+        }
+      /* sk_height_bound adds 1e-9 (1 + |z|) against rounding. */
+      assert_true(zb <= best + 2e-9 * (1 + fabs(best)));
+      tight_checks++;
+    }
+    print_message("%3zu nodes a row: %d rectangles checked for tightness\n", nx, tight_checks);
+    all_tight += tight_checks;
+    skog_terrain_free(grid);
   }
-  skog_terrain_free(grid);
+  assert_true(all_tight > 100);
 }
 
 int main(void) {
