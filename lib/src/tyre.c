@@ -8,26 +8,9 @@
 
 #include "error_report.h"
 #include "tyre_internal.h"
+#include "vec3.h"
 
 #define SK_PI 3.14159265358979323846
-
-static double dot3(const double a[3], const double b[3]) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-static void cross3(const double a[3], const double b[3], double out[3]) {
-  double x = a[1] * b[2] - a[2] * b[1];
-  double y = a[2] * b[0] - a[0] * b[2];
-  double z = a[0] * b[1] - a[1] * b[0];
-  out[0] = x, out[1] = y, out[2] = z;
-}
-
-static int normalize3(double v[3]) {
-  double len = sqrt(dot3(v, v));
-  if (!(len > 1e-300) || !isfinite(len)) return 0;
-  v[0] /= len, v[1] /= len, v[2] /= len;
-  return 1;
-}
 
 /* --- create, reset, free ------------------------------------------------- */
 

@@ -9,10 +9,7 @@
 #include <math.h>
 
 #include "tyre_internal.h"
-
-static double dot3(const double a[3], const double b[3]) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
+#include "vec3.h"
 
 void sk_ring_radial_forces(skog_tyre *t, const sk_wheel_frame *f) {
   const int ne = t->ne;
