@@ -35,6 +35,7 @@
 #include <float.h>
 #include <math.h>
 
+#include "grid_walk.h"
 #include "patch_bernstein.h"
 #include "raycast_ground.h"
 
@@ -114,54 +115,6 @@ static double refine_root(const double F[N], double tol) {
     if (f == 0 || fabs(step) < tol || hi - lo < tol) break;
   }
   return s;
-}
-
-/* One axis of the walk: grid coordinate xi(t) = xi0 + t * rate over nodes
- * 0 .. n-1, and the next grid line the ray meets. */
-typedef struct {
-  double xi0, rate;
-  long n, next; /* next line index, or -1 when there is none */
-} sk_axis;
-
-static double axis_line_t(const sk_axis *a) {
-  return a->next < 0 ? INFINITY : ((double)a->next - a->xi0) / a->rate;
-}
-
-static void axis_init(sk_axis *a, double o, double d, double origin, double h, size_t n) {
-  a->xi0 = (o - origin) / h;
-  a->rate = d / h;
-  a->n = (long)n;
-  a->next = -1;
-  if (a->rate > 0 && a->xi0 < (double)(n - 1))
-    a->next = a->xi0 < 0 ? 0 : (long)floor(a->xi0) + 1;
-  else if (a->rate < 0 && a->xi0 > 0)
-    a->next = a->xi0 > (double)(n - 1) ? a->n - 1 : (long)ceil(a->xi0) - 1;
-}
-
-static void axis_advance(sk_axis *a) {
-  if (a->rate > 0)
-    a->next = a->next + 1 < a->n ? a->next + 1 : -1;
-  else
-    a->next = a->next - 1;
-}
-
-/* The cell the ray is over at tm, its grid coordinate clamped into the
- * grid, as interp.c locates it. */
-static size_t axis_cell(const sk_axis *a, double tm) {
-  double xi = a->xi0 + tm * a->rate;
-  if (!(xi > 0)) return 0;
-  if (xi >= (double)(a->n - 2)) return (size_t)(a->n - 2); /* before the cast: xi may be huge */
-  return (size_t)floor(xi);
-}
-
-/* The local coordinate (0 .. 1 across the cell) of the ray at t, clamped
- * as a sample clamps outside. */
-static double axis_local(const sk_axis *a, double t, size_t cell) {
-  double xi = a->xi0 + t * a->rate;
-  if (xi < 0) xi = 0;
-  if (xi > (double)(a->n - 1)) xi = (double)(a->n - 1);
-  double u = xi - (double)cell;
-  return u < 0 ? 0 : u > 1 ? 1 : u;
 }
 
 /* The least and greatest control point of a net: bounds of the patch. */

@@ -15,6 +15,7 @@
 #include <limits.h>
 #include <math.h>
 
+#include "grid_walk.h"
 #include "patch_bernstein.h"
 #include "raycast_ground.h"
 #include "terrain_impl.h"
@@ -278,51 +279,6 @@ static double refine_root(const double F[NB], double a, double b, double tol) {
   }
 #undef HORNER
   return t;
-}
-
-typedef struct {
-  double xi0, rate;
-  long n, next; /* the next grid line the ray meets, -1 when none */
-} sk_axis;
-
-static void axis_init(sk_axis *a, double o, double d, double origin, double h, size_t n) {
-  a->xi0 = (o - origin) / h;
-  a->rate = d / h;
-  a->n = (long)n;
-  a->next = -1;
-  /* Inside [0, n-1] truncation is floor; ceil is one more unless whole. */
-  if (a->rate > 0 && a->xi0 < (double)(n - 1)) {
-    a->next = a->xi0 < 0 ? 0 : (long)a->xi0 + 1;
-  } else if (a->rate < 0 && a->xi0 > 0) {
-    long k = (long)a->xi0;
-    a->next = a->xi0 > (double)(n - 1) ? a->n - 1 : ((double)k < a->xi0 ? k : k - 1);
-  }
-}
-
-static double axis_line_t(const sk_axis *a) {
-  return a->next < 0 ? INFINITY : ((double)a->next - a->xi0) / a->rate;
-}
-
-static void axis_advance(sk_axis *a) {
-  if (a->rate > 0)
-    a->next = a->next + 1 < a->n ? a->next + 1 : -1;
-  else
-    a->next = a->next - 1;
-}
-
-static size_t axis_cell(const sk_axis *a, double t) {
-  double xi = a->xi0 + t * a->rate;
-  if (!(xi > 0)) return 0;
-  size_t i = (size_t)xi;
-  return i > (size_t)(a->n - 2) ? (size_t)(a->n - 2) : i;
-}
-
-static double axis_local(const sk_axis *a, double t, size_t cell) {
-  double xi = a->xi0 + t * a->rate;
-  if (xi < 0) xi = 0;
-  if (xi > (double)(a->n - 1)) xi = (double)(a->n - 1);
-  double u = xi - (double)cell;
-  return u < 0 ? 0 : u > 1 ? 1 : u;
 }
 
 /* The cubic Bernstein basis at t and its derivative. */
