@@ -168,6 +168,10 @@ demo: deps
 	@$(MAKE) --no-print-directory all
 	@$(MAKE) --no-print-directory run-demo
 
+# The main job: the forwarder over track 5 (tools/skog-sim/build.mk).
+.PHONY: run-demo
+run-demo: run-forwarder-demo
+
 bench: all
 	@for b in $(BENCH_PROGS); do echo "== $$(basename $$b)"; $$b || exit 1; done
 

@@ -1,0 +1,115 @@
+/* The forwarder's speed (issue 5): the Valmet 840 driving at 1 m/s over
+ * track 5 (or, until geo2grid makes it, the stony demo track), dt = 1 ms,
+ * one core:
+ *   skog   the full Skog tyre (5 discs x 72 elements) through the plug-in;
+ *   ode    ODE's own cylinder-heightfield contact on the same grid;
+ *   none   no ground forces at all: ODE's bare cost for the machine;
+ * each with the real-time factor and the microseconds per step spent in the
+ * tyres and in ODE (collision + dWorldStep), and for the bare machine also
+ * dWorldQuickStep. The goal: at least 20x real time with the full tyre,
+ * i.e. the eight tyres at most half of ODE's own step. Best of a few runs;
+ * asserts nothing about time. Built by tools/skog-sim/build.mk. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "sim.h"
+
+#ifndef FORWARDER_TOP
+#define FORWARDER_TOP "."
+#endif
+#ifndef FORWARDER_PLUGIN
+#define FORWARDER_PLUGIN "libskog_ode.so"
+#endif
+#ifndef FORWARDER_BENCH_TRACK
+#define FORWARDER_BENCH_TRACK "track5.grid"
+#endif
+#ifndef FORWARDER_SKOG_TRACK
+#define FORWARDER_SKOG_TRACK "skog-track"
+#endif
+
+static double now(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+typedef struct {
+  double rtf, us_tyre, us_ode, us_total;
+} figures;
+
+static int run(const char *track, int contact, int solver, double seconds, int repeats, figures *best) {
+  memset(best, 0, sizeof *best);
+  for (int r = 0; r < repeats; r++) {
+    sim_config c;
+    sim_config_default(&c);
+    c.machine_path = FORWARDER_TOP "/machines/valmet840.machine";
+    c.track_path = track;
+    c.plugin_path = FORWARDER_PLUGIN;
+    c.contact = contact;
+    c.solver = solver;
+    c.speed = 1.0;
+    c.settle = 0.5;
+    sim *s;
+    skog_error err;
+    if (sim_create(&c, &s, &err)) {
+      fprintf(stderr, "bench_forwarder: %s\n", err.message);
+      return -1;
+    }
+    long n = (long)(seconds / c.dt + 0.5);
+    double t0 = now();
+    for (long i = 0; i < n; i++)
+      if (sim_step(s, &err)) {
+        fprintf(stderr, "bench_forwarder: %s\n", err.message);
+        sim_destroy(s);
+        return -1;
+      }
+    double wall = now() - t0, ty, od;
+    long steps;
+    sim_timing(s, &ty, &od, &steps);
+    figures f = {seconds / wall, 1e6 * ty / (double)steps, 1e6 * od / (double)steps, 1e6 * wall / (double)steps};
+    if (f.rtf > best->rtf) *best = f;
+    sim_destroy(s);
+  }
+  return 0;
+}
+
+static void show(const char *what, const figures *f) {
+  printf("  %-34s %7.2fx real time  %8.1f us/step: tyres %8.1f, ODE %7.1f\n", what, f->rtf, f->us_total,
+         f->us_tyre, f->us_ode);
+}
+
+int main(void) {
+  const char *track = FORWARDER_BENCH_TRACK;
+  char made[64] = "";
+  if (access(track, R_OK) != 0) {
+    /* the stony demo track, made here when the build has not made it */
+    snprintf(made, sizeof made, "/tmp/bench_forwarder_%ld.grid", (long)getpid());
+    char cmd[512];
+    snprintf(cmd, sizeof cmd, "%s stones --length 25 --width 5 --cell 0.02 --count 40 --seed 5 -o %s",
+             FORWARDER_SKOG_TRACK, made);
+    if (system(cmd) != 0) {
+      fprintf(stderr, "bench_forwarder: cannot make a track: %s\n", cmd);
+      return 1;
+    }
+    track = made;
+  }
+  printf("Valmet 840 at 1 m/s on %s, dt 1 ms, best of runs:\n", track);
+  figures f;
+  int rc = 0;
+  if (access(FORWARDER_PLUGIN, R_OK) == 0) {
+    if (!(rc = run(track, SIM_CONTACT_SKOG, SIM_SOLVER_STEP, 3.0, 2, &f))) show("skog tyre (5 x 72), dWorldStep", &f);
+  } else {
+    printf("  skog tyre: the plug-in %s is not built\n", FORWARDER_PLUGIN);
+  }
+  if (!rc && !(rc = run(track, SIM_CONTACT_ODE, SIM_SOLVER_STEP, 0.3, 1, &f)))
+    show("ODE cylinder-heightfield contact", &f);
+  if (!rc && !(rc = run(track, SIM_CONTACT_NONE, SIM_SOLVER_STEP, 3.0, 3, &f)))
+    show("no ground (ODE bare), dWorldStep", &f);
+  if (!rc && !(rc = run(track, SIM_CONTACT_NONE, SIM_SOLVER_QUICK, 3.0, 3, &f)))
+    show("no ground (ODE bare), dWorldQuickStep", &f);
+  if (made[0]) unlink(made);
+  return rc ? 1 : 0;
+}

@@ -1,0 +1,99 @@
+# skog-sim, the forwarder simulator: $(BUILD)/bin/skog-sim, its unit test
+# (tests/unit/test_forwarder.c, which needs ODE and libdl), and
+# `make run-forwarder-demo`, the main job: the Valmet 840 over track 5 at
+# 100 kPa without and with payload, plots and summaries in $(BUILD)/demo/.
+# Included by the top-level Makefile; paths are from the top.
+#
+# skog-sim links the shared libskog (the same copy the ODE plug-in uses:
+# terrain and tyre parameter objects cross between them) and loads the
+# plug-in with dlopen, so it builds whether or not the plug-in does.
+
+# LCM telemetry (--lcm) through tools/telemetry, when it is there; its
+# build.mk is guarded, so including it here first is harmless.
+ifneq ($(wildcard tools/telemetry/build.mk),)
+include tools/telemetry/build.mk
+SKOG_SIM_TEL_CFLAGS := -DSKOG_SIM_TELEMETRY=1 $(SKOG_TELEMETRY_INC)
+SKOG_SIM_TEL_LIBS   := $(SKOG_TELEMETRY_LIBS)
+SKOG_SIM_TEL_DEPS   := $(SKOG_TELEMETRY_A) $(LCMTYPES_A)
+endif
+
+SKOG_SIM          := $(BUILD)/bin/skog-sim
+# tools/skog-track/build.mk sets the same; this file is read first
+SKOG_TRACK        := $(BUILD)/bin/skog-track
+SKOG_SIM_SRC      := $(sort $(wildcard tools/skog-sim/*.c))
+SKOG_SIM_OBJ      := $(patsubst tools/skog-sim/%.c,$(BUILD)/tools/skog-sim/%.o,$(SKOG_SIM_SRC))
+SKOG_SIM_CORE_OBJ := $(filter-out $(BUILD)/tools/skog-sim/main.o,$(SKOG_SIM_OBJ))
+SKOG_SIM_HDR      := $(wildcard tools/skog-sim/*.h) plugins/ode/skog_ode.h $(LIB_HDR)
+SKOG_SIM_ODE_LIBS := $(or $(ODE_PLUGIN_LIBS),$(shell pkg-config --libs ode 2>/dev/null),-lode)
+SKOG_SIM_CFLAGS   := -Itools/skog-sim -Iplugins/ode $(shell pkg-config --cflags ode 2>/dev/null) \
+                     $(SKOG_SIM_TEL_CFLAGS)
+SKOG_SIM_LIBS     := $(SKOG_SIM_TEL_LIBS) -L$(BUILD)/lib -lskog $(SKOG_SIM_ODE_LIBS) -ldl -lm
+# The plug-in skog-sim finds beside itself (../lib), when it is built.
+SKOG_SIM_PLUGIN   := $(or $(SKOG_ODE_SO),$(BUILD)/lib/libskog_ode.so)
+
+BINS += $(SKOG_SIM)
+
+$(BUILD)/tools/skog-sim/%.o: tools/skog-sim/%.c $(SKOG_SIM_HDR)
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) $(SKOG_SIM_CFLAGS) $(CFLAGS_ALL) -c $< -o $@
+
+$(SKOG_SIM): $(SKOG_SIM_OBJ) $(BUILD)/lib/libskog.so $(SKOG_SIM_TEL_DEPS)
+	@mkdir -p $(@D)
+	$(CC) $(LDFLAGS_ALL) -o $@ $(SKOG_SIM_OBJ) $(SKOG_SIM_LIBS) -Wl,-rpath,'$$ORIGIN/../lib'
+
+# The unit test links skog-sim's core (all but main.c) and finds the
+# plug-in by its absolute path; this rule wins over the generic test rule.
+$(BUILD)/tests/test_forwarder: tests/unit/test_forwarder.c tests/unit/test_util.h $(SKOG_SIM_CORE_OBJ) \
+                               $(BUILD)/lib/libskog.so $(SKOG_SIM_TEL_DEPS)
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) $(SKOG_SIM_CFLAGS) $(CFLAGS_ALL) \
+	  -DFORWARDER_PLUGIN='"$(abspath $(SKOG_SIM_PLUGIN))"' -DFORWARDER_TOP='"$(abspath .)"' \
+	  $< $(SKOG_SIM_CORE_OBJ) -o $@ $(LDFLAGS_ALL) $(SKOG_SIM_LIBS) -lcmocka \
+	  -Wl,-rpath,'$(abspath $(BUILD))/lib'
+
+# --- the main job: the forwarder over track 5 ------------------------------
+# Track 5 as geo2grid makes it from the survey when that rule exists (or the
+# grid is already there); else a stony track made by the library
+# (skog-track: 25 m x 5 m at 2 cm, 40 paraboloid stones 0.1-0.4 m high).
+FORWARDER_DEMO_DIR := $(BUILD)/demo
+ifneq ($(filter $(BUILD)/tracks/track5.grid,$(G2G_TRACK_GRIDS))$(wildcard $(BUILD)/tracks/track5.grid),)
+FORWARDER_TRACK := $(BUILD)/tracks/track5.grid
+else
+FORWARDER_TRACK := $(FORWARDER_DEMO_DIR)/stony-track.grid
+endif
+FORWARDER_PAYLOAD ?= 12000
+FORWARDER_SPEED   ?= 1.0
+# --follow-line: a driver keeps the machine on the track's line, as the
+# report's drivers did; held straight, it drifts off the 4.5 m wide track
+FORWARDER_RUN = $(SKOG_SIM) --machine machines/valmet840.machine --track $(FORWARDER_TRACK) \
+                --speed $(FORWARDER_SPEED) --follow-line --quiet
+
+$(FORWARDER_DEMO_DIR)/stony-track.grid: $(SKOG_TRACK)
+	@mkdir -p $(@D)
+	$(SKOG_TRACK) stones --length 25 --width 5 --cell 0.02 --count 40 --hmin 0.1 --hmax 0.4 --seed 5 -o $@
+
+.PHONY: run-forwarder-demo
+run-forwarder-demo: $(SKOG_SIM) $(SKOG_SIM_PLUGIN) $(FORWARDER_TRACK)
+	@echo "== forwarder demo: Valmet 840 on $(FORWARDER_TRACK), 100 kPa, no payload and $(FORWARDER_PAYLOAD) kg"
+	@mkdir -p $(FORWARDER_DEMO_DIR)
+	$(FORWARDER_RUN) --payload 0 --csv $(FORWARDER_DEMO_DIR)/forwarder-no-payload.csv \
+	  --summary $(FORWARDER_DEMO_DIR)/forwarder-no-payload.txt --plot $(FORWARDER_DEMO_DIR)/forwarder-no-payload
+	$(FORWARDER_RUN) --payload $(FORWARDER_PAYLOAD) --csv $(FORWARDER_DEMO_DIR)/forwarder-payload.csv \
+	  --summary $(FORWARDER_DEMO_DIR)/forwarder-payload.txt --plot $(FORWARDER_DEMO_DIR)/forwarder-payload
+	@cat $(FORWARDER_DEMO_DIR)/forwarder-no-payload.txt $(FORWARDER_DEMO_DIR)/forwarder-payload.txt \
+	  > $(FORWARDER_DEMO_DIR)/forwarder-summary.txt
+	@sed -n '/^payload_kg/p;/^wheel/,/^mean_pressure/p;/^angle/,/^$$/p;/^real_time/p' \
+	  $(FORWARDER_DEMO_DIR)/forwarder-summary.txt
+	@echo "plots and summaries: $(FORWARDER_DEMO_DIR)/forwarder-*"
+
+# The bench (make bench runs every $(BUILD)/bench/bench_*): links the core
+# like the unit test; the track is track 5 when it is there at run time,
+# else the bench makes the stony demo track with skog-track.
+$(BUILD)/bench/bench_forwarder: tests/bench/bench_forwarder.c $(SKOG_SIM_CORE_OBJ) $(BUILD)/lib/libskog.so \
+                                $(SKOG_TRACK) $(SKOG_SIM_TEL_DEPS)
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) $(SKOG_SIM_CFLAGS) $(CFLAGS_ALL) \
+	  -DFORWARDER_PLUGIN='"$(abspath $(SKOG_SIM_PLUGIN))"' -DFORWARDER_TOP='"$(abspath .)"' \
+	  -DFORWARDER_BENCH_TRACK='"$(abspath $(BUILD))/tracks/track5.grid"' \
+	  -DFORWARDER_SKOG_TRACK='"$(abspath $(SKOG_TRACK))"' \
+	  $< $(SKOG_SIM_CORE_OBJ) -o $@ $(LDFLAGS_ALL) $(SKOG_SIM_LIBS) -Wl,-rpath,'$(abspath $(BUILD))/lib'

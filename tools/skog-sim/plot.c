@@ -1,0 +1,131 @@
+/* The bogie angle plots (the report's Fig. 52-55): the front and the rear
+ * bogies' left and right arm angles against distance, drawn by gnuplot
+ * into PNGs that appear only when complete. */
+#include <errno.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <stdio.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "outfile.h"
+#include "run.h"
+#include "sim_internal.h"
+
+extern char **environ;
+
+static int fail(skog_error *err, int code, const char *what, const char *path) {
+  if (err) {
+    err->code = code;
+    snprintf(err->message, sizeof err->message, "--plot: %.80s%s%.150s", what, path ? ": " : "", path ? path : "");
+  }
+  return code;
+}
+
+/* Runs gnuplot with one argument; 0 when it exits 0. */
+static int gnuplot(const char *arg) {
+  pid_t pid;
+  char *argv[] = {"gnuplot", (char *)arg, NULL};
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0); /* our error is one line */
+  int rc = posix_spawnp(&pid, "gnuplot", &fa, NULL, argv, environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc != 0) return -1;
+  int status;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return -1;
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? 0 : -1;
+}
+
+/* gnuplot's strings are single-quoted; a quote in a path is doubled. */
+static void quoted(FILE *f, const char *s) {
+  fputc('\'', f);
+  for (; *s; s++) {
+    if (*s == '\'') fputc('\'', f);
+    fputc(*s, f);
+  }
+  fputc('\'', f);
+}
+
+static int one_plot(const sim *s, const sim_config *cfg, const run_result *r, const char *prefix,
+                    int role, const char *which, skog_error *err) {
+  int cols[RUN_MAX_ANGLES], n = 0;
+  for (int k = 0; k < r->angles.njoint; k++)
+    if (r->angles.role[k] == role) cols[n++] = k;
+  if (n == 0) return SKOG_OK; /* no such bogie: no plot */
+  if (r->nrows < 2) return fail(err, SKOG_ERANGE, "the run is too short to plot", NULL);
+  char png[4096], data[4200], script[4200], tmp_png[4200];
+  if ((size_t)snprintf(png, sizeof png, "%s-%s-bogies.png", prefix, which) >= sizeof png)
+    return fail(err, SKOG_ERANGE, "prefix too long", NULL);
+  if (outfile_temp_name(png, data, sizeof data) || outfile_temp_name(png, script, sizeof script) ||
+      outfile_temp_name(png, tmp_png, sizeof tmp_png))
+    return fail(err, SKOG_EIO, "cannot write beside", png);
+  int rc = SKOG_OK;
+  FILE *d = fopen(data, "w"), *g = d ? fopen(script, "w") : NULL;
+  if (!d || !g) {
+    if (d) fclose(d);
+    rc = fail(err, SKOG_EIO, "cannot write beside", png);
+    goto out;
+  }
+  /* the settling is no part of the run, unless the run is all settling */
+  size_t after = 0;
+  for (size_t i = 0; i < r->nrows; i++) after += r->row_time[i] >= r->stats_from - 0.5 * cfg->dt;
+  double from = after >= 2 ? r->stats_from - 0.5 * cfg->dt : -1;
+  for (size_t i = 0; i < r->nrows; i++) {
+    if (r->row_time[i] < from) continue;
+    fprintf(d, "%.4f", r->row_distance[i]);
+    for (int c = 0; c < n; c++) fprintf(d, " %.4f", r->row_angle[cols[c]][i]);
+    fputc('\n', d);
+  }
+  fprintf(g, "set terminal pngcairo size 1000,480 font 'sans,11' noenhanced\nset output ");
+  quoted(g, tmp_png);
+  double kpa = 0;
+  skog_tyre_params_get(s->tyre[0], "INFLATION_PRESSURE", &kpa);
+  fprintf(g, "\nset title \"Bogie angles, %s bogie: %s, %.0f kPa tyres, payload %.0f kg, %.2f m/s, contact %s\" noenhanced\n",
+          which, sim_machine(s)->name, kpa / 1000, sim_assembly(s)->payload_mass, cfg->speed,
+          sim_contact_name(cfg->contact));
+  fprintf(g, "set xlabel 'distance (m)'\nset ylabel 'bogie angle (deg, front wheel up +)'\nset grid\n"
+             "set key below horizontal\nset autoscale xfix\nplot ");
+  for (int c = 0; c < n; c++) {
+    fprintf(g, "%s", c ? ", " : "");
+    quoted(g, data);
+    fprintf(g, " using 1:%d with lines lw 2 title '%s'", c + 2, r->angles.name[cols[c]]);
+  }
+  fputc('\n', g);
+  int bad = ferror(d) || ferror(g);
+  bad |= fclose(d) != 0;
+  bad |= fclose(g) != 0;
+  if (bad) {
+    rc = fail(err, SKOG_EIO, "cannot write beside", png);
+    goto out;
+  }
+  if (gnuplot(script) != 0) {
+    rc = fail(err, SKOG_EIO, "gnuplot failed (is gnuplot with pngcairo installed?) for", png);
+    goto out;
+  }
+  if (rename(tmp_png, png) != 0) {
+    rc = fail(err, SKOG_EIO, "cannot write", png);
+    goto out;
+  }
+  outfile_forget(tmp_png);
+out:
+  unlink(data), outfile_forget(data);
+  unlink(script), outfile_forget(script);
+  if (rc) unlink(tmp_png), outfile_forget(tmp_png);
+  return rc;
+}
+
+int run_plot_check(skog_error *err) {
+  if (gnuplot("--version") != 0) return fail(err, SKOG_EUNSUPPORTED, "gnuplot cannot be run (is it installed?)", NULL);
+  return SKOG_OK;
+}
+
+int run_plot(const sim *s, const sim_config *cfg, const run_result *r, const char *prefix,
+             skog_error *err) {
+  int rc = one_plot(s, cfg, r, prefix, MC_ROLE_BOGIE_FRONT, "front", err);
+  if (!rc) rc = one_plot(s, cfg, r, prefix, MC_ROLE_BOGIE_REAR, "rear", err);
+  return rc;
+}

@@ -1,0 +1,66 @@
+/* A run of skog-sim: steps the simulation to its end (time, distance or the
+ * track's edge), writes the CSV as it goes, and gathers what the summary
+ * and the plots show. */
+#ifndef SKOG_SIM_RUN_H
+#define SKOG_SIM_RUN_H
+
+#include <stdio.h>
+
+#include "sim.h"
+
+typedef struct {
+  double time_limit;      /* s; 0 = none */
+  double distance_limit;  /* m; 0 = none */
+  double csv_interval;    /* s between CSV rows */
+  const char *csv_path;   /* NULL: none */
+  const char *summary_path;
+  const char *plot_prefix;
+  const char *lcm_url;    /* NULL: no telemetry */
+  int progress;           /* 1: a progress line on stderr */
+} run_options;
+
+/* Per wheel, over the statistics window (after settling). */
+typedef struct {
+  double peak_fz, sum_fz, peak_fx, sum_fx, peak_fy, sum_pressure, sum_area, sum_slip;
+  long n, n_contact;
+} run_wheel_stats;
+
+#define RUN_MAX_ANGLES 8
+
+typedef struct {
+  int njoint;                       /* bogie joints, then the articulation's two axes */
+  int joint[RUN_MAX_ANGLES], axis[RUN_MAX_ANGLES];
+  char name[RUN_MAX_ANGLES][48];
+  int role[RUN_MAX_ANGLES];
+  double min[RUN_MAX_ANGLES], max[RUN_MAX_ANGLES];
+} run_angle_stats;
+
+typedef struct {
+  const char *stop_reason;
+  double t_end, distance_end, stats_from;
+  run_wheel_stats wheel[MC_MAX_WHEELS];
+  run_angle_stats angles;
+  double min_clearance;
+  double final_sum_fz;
+  double wall_seconds;
+  /* for the plots: distance and each angle at every CSV row */
+  size_t nrows, cap;
+  double *row_time;
+  double *row_distance;
+  double *row_angle[RUN_MAX_ANGLES];
+} run_result;
+
+int run_simulation(sim *s, const run_options *o, run_result *r, skog_error *err);
+void run_result_free(run_result *r);
+
+/* The summary as text (the deterministic part first, then the timing). */
+void run_write_summary(FILE *f, const sim *s, const sim_config *cfg, const run_result *r);
+
+/* Two PNGs by gnuplot: PREFIX-front-bogies.png and PREFIX-rear-bogies.png,
+ * the bogie angles against distance (the report's Fig. 52-55). */
+int run_plot(const sim *s, const sim_config *cfg, const run_result *r, const char *prefix,
+             skog_error *err);
+/* SKOG_OK when gnuplot can be run: checked before a run, not after it. */
+int run_plot_check(skog_error *err);
+
+#endif
