@@ -70,21 +70,15 @@ def flat_pressure(d, p):
 
 
 def cleat_force(d, p):
-    """Pressed onto the cleat. The tread's local contact pressure is taken
-    to depend on its local deflection as the mean pressure does on flat
-    ground (the radial-spring hypothesis applied to the reconstruction).
-    Over a 90-degree wedge the local deflection falls by 1 mm per mm off
-    the apex, so the cleat carries 2 w int P(s) ds, s from max(0, d - h) to
-    d, w the footprint width at d; once the tread reaches the ground beside
-    the cleat (d > h), that contact adds the flat curve of d - h."""
-    width = footprint(d)[1]
-    lo, n = max(0.0, d - CLEAT_H), 200
-    step = (d - lo) / n
-    total = 0.0
-    for k in range(n + 1):  # Simpson's rule
-        w = 1 if k in (0, n) else (4 if k % 2 else 2)
-        total += w * flat_pressure(lo + k * step, p)
-    return 2 * width * total * step / 3 + flat_force(d - CLEAT_H, p)
+    """Pressed onto the cleat. The tread's contact pressure is taken to be
+    the flat-ground mean pressure at the same deflection (the radial-spring
+    hypothesis: pressure follows deflection), and the heavy tread band of a
+    16-20 ply forestry tyre to bridge the wedge, so that this pressure acts
+    over the wedge's whole projected intrusion, 2 min(d, h) long and as wide
+    as the footprint at d. Once the tread reaches the ground beside the
+    cleat (d > h), that contact adds the flat curve of d - h."""
+    area, width = footprint(d)
+    return flat_pressure(d, p) * 2 * min(d, CLEAT_H) * width + flat_force(d - CLEAT_H, p)
 
 
 def deflection_at(load, p):

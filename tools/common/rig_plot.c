@@ -1,0 +1,107 @@
+/* gnuplot into a PNG that appears whole (rig_plot.h). */
+#include "rig_plot.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "rig_outfile.h"
+#include "rig_error.h"
+
+extern char **environ;
+
+void rig_plot_quoted(FILE *f, const char *s) {
+  fputc('\'', f);
+  for (; *s; s++) {
+    if (*s == '\'') fputc('\'', f); /* gnuplot doubles a quote inside '...' */
+    fputc(*s, f);
+  }
+  fputc('\'', f);
+}
+
+int rig_plot_open(rig_plot *p, const char *png, int width, int height, skog_error *err) {
+  memset(p, 0, sizeof *p);
+  if (strlen(png) >= sizeof p->png) return rig_fail(err, SKOG_ERANGE, "%s: path too long", png);
+  strcpy(p->png, png);
+  if (outfile_temp_name(png, p->tmp_png, sizeof p->tmp_png) ||
+      outfile_temp_name(png, p->script, sizeof p->script)) {
+    int e = errno;
+    rig_plot_abandon(p);
+    return rig_fail(err, SKOG_EIO, "%s: cannot write beside it: %s", png, strerror(e));
+  }
+  p->f = fopen(p->script, "w");
+  if (!p->f) {
+    int e = errno;
+    rig_plot_abandon(p);
+    return rig_fail(err, SKOG_EIO, "%s: cannot write beside it: %s", png, strerror(e));
+  }
+  fprintf(p->f, "set terminal pngcairo size %d,%d font 'sans,11' noenhanced\nset output ", width,
+          height);
+  rig_plot_quoted(p->f, p->tmp_png);
+  fputc('\n', p->f);
+  return SKOG_OK;
+}
+
+/* Runs gnuplot on script, its output to /dev/null: 0 when it exits 0,
+ * -1 when it cannot start, else its exit status. */
+static int run_gnuplot(const char *script) {
+  pid_t pid;
+  char *argv[] = {"gnuplot", (char *)script, NULL};
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
+  int rc = posix_spawnp(&pid, "gnuplot", &fa, NULL, argv, environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc != 0) return -1;
+  int status;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return -1;
+  if (!WIFEXITED(status)) return 128;
+  return WEXITSTATUS(status);
+}
+
+int rig_plot_render(rig_plot *p, skog_error *err) {
+  int bad = ferror(p->f);
+  bad |= fclose(p->f) != 0;
+  p->f = NULL;
+  if (bad) return rig_fail(err, SKOG_EIO, "%s: cannot write the plot script", p->png);
+  int rc = run_gnuplot(p->script);
+  unlink(p->script);
+  outfile_forget(p->script);
+  p->script[0] = '\0';
+  if (rc == -1)
+    return rig_fail(err, SKOG_EIO, "%s: cannot run gnuplot (install it, or pass --no-png)", p->png);
+  if (rc != 0) return rig_fail(err, SKOG_EIO, "%s: gnuplot failed (exit %d)", p->png, rc);
+  p->rendered = 1;
+  return SKOG_OK;
+}
+
+int rig_plot_commit(rig_plot *p, skog_error *err) {
+  if (!p->rendered) return rig_fail(err, SKOG_EINVAL, "%s: nothing drawn", p->png);
+  if (rename(p->tmp_png, p->png) != 0) {
+    int e = errno;
+    rig_plot_abandon(p);
+    return rig_fail(err, SKOG_EIO, "%s: cannot write: %s", p->png, strerror(e));
+  }
+  outfile_forget(p->tmp_png);
+  p->tmp_png[0] = '\0';
+  return SKOG_OK;
+}
+
+void rig_plot_abandon(rig_plot *p) {
+  if (p->f) fclose(p->f), p->f = NULL;
+  if (p->script[0]) unlink(p->script), outfile_forget(p->script), p->script[0] = '\0';
+  if (p->tmp_png[0]) unlink(p->tmp_png), outfile_forget(p->tmp_png), p->tmp_png[0] = '\0';
+}
+
+void rig_png_beside(const char *csv, char *png, size_t cap) {
+  size_t n = strlen(csv);
+  if (n > 4 && strcmp(csv + n - 4, ".csv") == 0)
+    snprintf(png, cap, "%.*s.png", (int)(n - 4), csv);
+  else
+    snprintf(png, cap, "%s.png", csv);
+}

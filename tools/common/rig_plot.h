@@ -1,0 +1,41 @@
+/* PNGs drawn by gnuplot that appear whole or not at all: the script and
+ * the picture are written to temporaries beside the target (skog-sim's
+ * outfile.c, reused) and the picture is renamed into place by commit. The
+ * data go into the script as gnuplot datablocks, so no other file is read. */
+#ifndef RIG_PLOT_H
+#define RIG_PLOT_H
+
+#include <stdio.h>
+
+#include "skog/error.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct {
+  char png[4096];
+  char tmp_png[4096 + 16];
+  char script[4096 + 16];
+  FILE *f;      /* the script, open between open and render */
+  int rendered; /* tmp_png holds the picture */
+} rig_plot;
+
+/* Starts a script that draws into png (width x height pixels). */
+int rig_plot_open(rig_plot *p, const char *png, int width, int height, skog_error *err);
+/* Writes s as a gnuplot single-quoted string. */
+void rig_plot_quoted(FILE *f, const char *s);
+/* Runs gnuplot on the script; the picture waits in its temporary. */
+int rig_plot_render(rig_plot *p, skog_error *err);
+/* Renames the picture into place. */
+int rig_plot_commit(rig_plot *p, skog_error *err);
+/* Removes every temporary. */
+void rig_plot_abandon(rig_plot *p);
+
+/* The PNG path beside a CSV path: "x.csv" -> "x.png", else path + ".png". */
+void rig_png_beside(const char *csv, char *png, size_t cap);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,253 @@
+/* skog-rig static: force-deflection of a non-rolling tyre pressed onto
+ * flat ground, a step or a triangular cleat; the equilibrium deflection at
+ * each load by KINSOL, checked against bisection (docs/skog-rig.md). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "rig_cli.h"
+#include "rig_commands.h"
+#include "rig_error.h"
+#include "rig_kinsol.h"
+#include "rig_press.h"
+#include "rig_rand.h"
+#include "rig_table.h"
+
+static const char usage[] =
+    "usage: skog-rig static --tyre FILE [--ground flat|step|cleat] [--height M] [--offset M]\n"
+    "                       [--mu MU] [--loads LIST | --deflections LIST]\n"
+    "                       [--noise REL [--seed N]] [--measured TABLE]\n"
+    "                       [-o OUT.csv] [--png OUT.png | --no-png] [--quiet]\n"
+    "\n"
+    "Presses the tyre, not rolling, straight down onto the ground and reports the\n"
+    "vertical force Fz and the force along the rig Fx against the deflection (the\n"
+    "hub's travel from first contact): the quasi-static envelopment test.\n"
+    "\n"
+    "  --tyre FILE         tyre property file (.tir, docs/formats/tyre.md)\n"
+    "  --ground KIND       flat (default), step (face at x = offset, ground at\n"
+    "                      height beyond it) or cleat (triangular, 90-degree apex\n"
+    "                      at x = offset); the hub is at x = 0\n"
+    "  --height M          step or cleat height (default 0.05 m)\n"
+    "  --offset M          x of the step's face or the cleat's apex (default 0)\n"
+    "  --mu MU             friction value of the ground (default 0.8)\n"
+    "  --loads LIST        N: solve for the equilibrium deflection at each load with\n"
+    "                      KINSOL (default 5000:60000:5000); LIST is a,b,c or\n"
+    "                      FROM:TO:STEP\n"
+    "  --deflections LIST  m: report the forces at these deflections instead\n"
+    "  --noise REL         add seeded Gaussian noise of relative size REL to Fz and\n"
+    "                      Fx (with --deflections): synthetic measurements\n"
+    "  --seed N            the noise's seed (default 1)\n"
+    "  --measured TABLE    draw a measured force-deflection table in the PNG too\n"
+    "  -o OUT.csv          the CSV (default skog-rig-static.csv; - for standard\n"
+    "                      output); the PNG goes beside it as OUT.png\n"
+    "  --png OUT.png       the PNG's path; --no-png: none\n"
+    "  --quiet             no summary on standard output\n";
+
+typedef struct {
+  double load, delta, fz, fx, bisection, gap;
+  int kinsol, iterations, elements;
+  double area_se, area_el;
+} static_row;
+
+static int plot_static(FILE *g, const rig_common *c, rig_press *press, const static_row *rows,
+                       size_t n, const rig_table *measured, int loads_mode) {
+  if (loads_mode) {
+    /* the curve the equilibria lie on, every 0.25 mm from first contact */
+    skog_error e;
+    double top = 1.05 * rows[n - 1].delta + 0.002;
+    fputs("$curve << EOD\n", g);
+    for (double d = 0; d <= top; d += 0.00025) {
+      double fz, fx;
+      if (rig_press_force(press, d, &fz, &fx, &e) != SKOG_OK) return rig_error(RIG_EXIT_FAIL, "%s", e.message);
+      fprintf(g, "%.10g %.10g %.10g\n", d * 1000, fz / 1000, fx / 1000);
+    }
+    fputs("EOD\n", g);
+  }
+  fputs("$model << EOD\n", g);
+  for (size_t k = 0; k < n; k++)
+    fprintf(g, "%.10g %.10g %.10g\n", rows[k].delta * 1000, rows[k].fz / 1000, rows[k].fx / 1000);
+  fputs("EOD\n", g);
+  int mz = -1, md = -1, mx = -1;
+  if (measured) {
+    skog_error e;
+    rig_table_column(measured, "deflection", RIG_DIM_LENGTH, 0, &md, &e);
+    rig_table_column(measured, "fz", RIG_DIM_FORCE, 0, &mz, &e);
+    rig_table_column(measured, "fx", RIG_DIM_FORCE, 0, &mx, &e);
+    fputs("$measured << EOD\n", g);
+    for (size_t k = 0; k < measured->nrow; k++)
+      fprintf(g, "%.10g %.10g %.10g\n", rig_table_at(measured, k, md) * 1000,
+              rig_table_at(measured, k, mz) / 1000, mx >= 0 ? rig_table_at(measured, k, mx) / 1000 : 0);
+    fputs("EOD\n", g);
+  }
+  fputs("set title ", g);
+  char title[400];
+  snprintf(title, sizeof title, "skog-rig static: %s on %s%s", rig_basename(c->tyre_path),
+           rig_ground_name(c->ground.kind),
+           c->ground.kind == RIG_GROUND_FLAT ? " ground" : "");
+  rig_plot_quoted(g, title);
+  fputs("\nset xlabel 'deflection from first contact [mm]'\nset ylabel 'force on the hub [kN]'\n"
+        "set grid\nset key top left\n",
+        g);
+  if (loads_mode)
+    fputs("plot $curve using 1:2 with lines lw 2 lc rgb '#6020a0' title 'Fz (model)', "
+          "$curve using 1:3 with lines lw 2 lc rgb '#20a060' title 'Fx (model)', "
+          "$model using 1:2 with points pt 7 ps 1 lc rgb '#6020a0' title 'equilibria (KINSOL)'", g);
+  else
+    fputs("plot $model using 1:2 with linespoints pt 7 ps 0.6 lw 2 title 'Fz (model)', "
+          "$model using 1:3 with linespoints pt 5 ps 0.5 lw 2 title 'Fx (model)'", g);
+  if (measured) {
+    fputs(", $measured using 1:2 with points pt 6 ps 1.2 lc rgb 'black' title ", g);
+    char t[300];
+    snprintf(t, sizeof t, "Fz measured: %s", rig_basename(measured->name));
+    rig_plot_quoted(g, t);
+    if (mx >= 0) fputs(", $measured using 1:3 with points pt 4 ps 1.2 lc rgb 'gray30' title 'Fx measured'", g);
+  }
+  fputc('\n', g);
+  return 0;
+}
+
+int rig_cmd_static(int argc, char **argv) {
+  rig_common c = {0};
+  c.ground = (rig_ground){RIG_GROUND_FLAT, RIG_GROUND_DEFAULT_HEIGHT, 0, 0.8};
+  const char *loads_s = NULL, *defl_s = NULL, *measured_path = NULL;
+  double noise = 0, seed = 1;
+  for (int i = 1; i < argc; i++) {
+    const char *a = argv[i], *v;
+    int r = rig_common_option(&c, argc, argv, &i, 1);
+    if (r < 0) return -r;
+    if (r) continue;
+    if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) return fputs(usage, stdout), RIG_EXIT_OK;
+    if (strcmp(a, "--loads") == 0 || strcmp(a, "--deflections") == 0 || strcmp(a, "--measured") == 0) {
+      if (!(v = rig_option_value(argc, argv, &i))) return RIG_EXIT_USAGE;
+      *(a[2] == 'l' ? &loads_s : a[2] == 'd' ? &defl_s : &measured_path) = v;
+    } else if (strcmp(a, "--noise") == 0 || strcmp(a, "--seed") == 0) {
+      if (!(v = rig_option_value(argc, argv, &i)) || rig_parse_double(a, v, a[2] == 'n' ? &noise : &seed))
+        return RIG_EXIT_USAGE;
+    } else {
+      return rig_error(RIG_EXIT_USAGE, "static: unknown option '%.40s' (see skog-rig static --help)", a);
+    }
+  }
+  if (loads_s && defl_s) return rig_error(RIG_EXIT_USAGE, "static: give --loads or --deflections, not both");
+  if (!(noise >= 0 && noise <= 0.5)) return rig_error(RIG_EXIT_USAGE, "--noise: %g is out of range: must be in [0, 0.5]", noise);
+  if (noise > 0 && !defl_s) return rig_error(RIG_EXIT_USAGE, "--noise needs --deflections (noise on measured forces)");
+  if (!(seed >= 0 && seed == floor(seed) && seed < 9e15)) return rig_error(RIG_EXIT_USAGE, "--seed: must be a whole number >= 0");
+  int loads_mode = defl_s == NULL;
+  double *vals = NULL;
+  size_t n = 0;
+  int rc = rig_parse_list(loads_mode ? "--loads" : "--deflections", loads_mode ? (loads_s ? loads_s : "5000:60000:5000") : defl_s, &vals, &n);
+  if (rc) return rc;
+  for (size_t k = 0; k < n; k++)
+    if (loads_mode ? !(vals[k] > 0 && vals[k] <= 1e7) : !(vals[k] >= 0 && vals[k] <= 1)) {
+      free(vals);
+      return rig_error(RIG_EXIT_USAGE, loads_mode ? "--loads: %g N is out of range: must be in (0, 1e7] N"
+                                                  : "--deflections: %g m is out of range: must be in [0, 1] m", vals[k]);
+    }
+  if ((rc = rig_common_finish(&c, "skog-rig-static.csv")) != 0) return free(vals), rc;
+
+  skog_error err = {0, ""};
+  rig_table *measured = NULL;
+  skog_terrain *ground = NULL;
+  rig_press press = {0};
+  static_row *rows = calloc(n, sizeof *rows);
+  rig_outputs out;
+  int have_out = 0;
+  rc = RIG_EXIT_FAIL;
+  if (!rows) { rig_error(RIG_EXIT_FAIL, "out of memory"); goto done; }
+  if (measured_path) {
+    int col;
+    if (rig_table_load(measured_path, &measured, &err) != SKOG_OK ||
+        rig_table_column(measured, "deflection", RIG_DIM_LENGTH, 1, &col, &err) != SKOG_OK ||
+        rig_table_column(measured, "fz", RIG_DIM_FORCE, 1, &col, &err) != SKOG_OK ||
+        rig_table_column(measured, "fx", RIG_DIM_FORCE, 0, &col, &err) != SKOG_OK) {
+      rig_error(RIG_EXIT_FAIL, "%s", err.message);
+      goto done;
+    }
+  }
+  if (rig_ground_build(&c.ground, &ground, &err) != SKOG_OK ||
+      rig_press_init(&press, c.tyre, ground, rig_ground_top(&c.ground), 0, &err) != SKOG_OK) {
+    rig_error(RIG_EXIT_FAIL, "%s", err.message);
+    goto done;
+  }
+
+  rig_rand rng;
+  rig_rand_seed(&rng, (uint64_t)seed);
+  int kinsol_count = 0;
+  double worst = 0;
+  for (size_t k = 0; k < n; k++) {
+    static_row *r = &rows[k];
+    skog_tyre_output o = SKOG_TYRE_OUTPUT_INIT;
+    if (loads_mode) {
+      rig_equilibrium_info info;
+      r->load = vals[k];
+      if (rig_equilibrium(&press, r->load, &r->delta, &info, &err) != SKOG_OK ||
+          rig_press_bisect(&press, r->load, 1e-10, &r->bisection, &r->gap, &err) != SKOG_OK) {
+        rig_error(RIG_EXIT_FAIL, "load %g N: %s", r->load, err.message);
+        goto done;
+      }
+      r->kinsol = info.kinsol;
+      r->iterations = (int)info.iterations;
+      kinsol_count += r->kinsol;
+      if (r->kinsol) worst = fmax(worst, fabs(r->delta - r->bisection));
+    } else {
+      r->delta = vals[k];
+    }
+    if (rig_press_at(&press, r->delta, &o, &err) != SKOG_OK) {
+      rig_error(RIG_EXIT_FAIL, "%s", err.message);
+      goto done;
+    }
+    r->fz = o.force[2], r->fx = o.force[0];
+    if (noise > 0) {
+      r->fz *= 1 + noise * rig_rand_normal(&rng);
+      r->fx *= 1 + noise * rig_rand_normal(&rng);
+    }
+    r->elements = o.elements_in_contact;
+    r->area_se = o.area_superellipse, r->area_el = o.area_elements;
+  }
+
+  if (rig_outputs_open(&out, &c)) goto done;
+  have_out = 1;
+  FILE *f = out.f;
+  rig_write_provenance(f, "static", &c, 1);
+  fprintf(f, "#: test = %s\n", rig_ground_name(c.ground.kind));
+  if (noise > 0) fprintf(f, "#: noise = %.10g\n#: seed = %.0f\n", noise, seed);
+  if (loads_mode) {
+    fputs("load,deflection,fz,fx,bisection,kinsol,iterations,step,elements,area_superellipse,area_elements\n"
+          "N,m,N,N,m,-,-,N,-,m2,m2\n", f);
+    for (size_t k = 0; k < n; k++) {
+      const static_row *r = &rows[k];
+      fprintf(f, "%.10g,%.12g,%.10g,%.10g,%.12g,%d,%d,%.6g,%d,%.8g,%.8g\n", r->load, r->delta, r->fz,
+              r->fx, r->bisection, r->kinsol, r->iterations, r->gap, r->elements, r->area_se, r->area_el);
+    }
+  } else {
+    fputs("deflection,fz,fx,elements,area_superellipse,area_elements\nm,N,N,-,m2,m2\n", f);
+    for (size_t k = 0; k < n; k++) {
+      const static_row *r = &rows[k];
+      fprintf(f, "%.12g,%.10g,%.10g,%d,%.8g,%.8g\n", r->delta, r->fz, r->fx, r->elements, r->area_se, r->area_el);
+    }
+  }
+  FILE *g = rig_outputs_plot(&out, &c, 900, 600);
+  if (!g && !c.no_png && !(out.to_stdout && !c.png)) goto done;
+  if (g && plot_static(g, &c, &press, rows, n, measured, loads_mode)) goto done;
+  have_out = 0;
+  if ((rc = rig_outputs_commit(&out)) != 0) goto done;
+  if (!c.quiet && !out.to_stdout) {
+    if (loads_mode)
+      printf("skog-rig static: %zu loads on %s ground: KINSOL converged at %d, %zu in a step of the "
+             "curve (bisection); max |KINSOL - bisection| %.3g m; %ld tyre evaluations; wrote %s\n",
+             n, rig_ground_name(c.ground.kind), kinsol_count, n - (size_t)kinsol_count, worst,
+             press.evaluations, c.csv);
+    else
+      printf("skog-rig static: %zu deflections on %s ground; wrote %s\n", n,
+             rig_ground_name(c.ground.kind), c.csv);
+  }
+  rc = RIG_EXIT_OK;
+done:
+  if (have_out) rig_outputs_abandon(&out);
+  rig_press_free(&press);
+  skog_terrain_free(ground);
+  rig_table_free(measured);
+  free(rows);
+  free(vals);
+  rig_common_free(&c);
+  return rc;
+}
