@@ -66,10 +66,12 @@ RESULTS     := $(BUILD)/test-results
         checkabi abi-baseline install uninstall clean
 .DEFAULT_GOAL := all
 
+# Before the rules that list TEST_PROGS, BENCH_PROGS and BINS: the parts'
+# additions must be in those lists when the prerequisites are read.
+-include $(sort $(wildcard tools/*/build.mk plugins/*/build.mk))
+
 all: lib $(TEST_PROGS) $(BENCH_PROGS) bins
 lib: $(LIB_A) $(BUILD)/lib/$(SONAME) $(BUILD)/lib/libskog.so
-
--include $(sort $(wildcard tools/*/build.mk plugins/*/build.mk))
 
 .PHONY: bins
 bins: $(BINS)
@@ -147,10 +149,13 @@ $(BUILD)/fuzz/lib/%.o: lib/src/%.c $(LIB_HDR)
 
 # A target, and a one-line runner beside it so that run-tests.sh can count
 # it as a test.
+# -MMD: a target that #includes a tool's sources is rebuilt when they change.
 $(BUILD)/fuzz/%: tests/fuzz/%.c $(FUZZ_LIB_OBJ) scripts/fuzz-run.sh
-	$(CLANG) -std=c11 $(CPPFLAGS) -Ilib/src $(FUZZ_FLAGS) -fsanitize=fuzzer $< $(FUZZ_LIB_OBJ) \
-	  -o $@ $(LIB_LIBS)
+	$(CLANG) -std=c11 $(CPPFLAGS) -Ilib/src $(FUZZ_FLAGS) -fsanitize=fuzzer -MMD -MP -MF $@.d $< \
+	  $(FUZZ_LIB_OBJ) -o $@ $(LIB_LIBS)
 	printf 'exec sh %s %s\n' $(abspath scripts/fuzz-run.sh) $(abspath $@) > $@.sh
+
+-include $(addsuffix .d,$(FUZZ_PROGS))
 
 # Each target over its seed corpus for a short run: a test of the parsers
 # that make test runs; make fuzz runs them longer.

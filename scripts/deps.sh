@@ -10,13 +10,14 @@ PACKAGES="build-essential pkg-config
   libccd-dev
   libode-dev
   liblcm-dev liblcm-bin liblcm-java libglib2.0-dev
+  default-jdk-headless libjchart2d-java xvfb imagemagick python3-venv iproute2
   libsundials-dev
   libeigen3-dev
   libqhull-dev
   libcmocka-dev
   abigail-tools
   clang libclang-rt-14-dev
-  gnuplot-nox"
+  gnuplot-nox gdal-bin"
 
 missing=""
 for p in $PACKAGES; do

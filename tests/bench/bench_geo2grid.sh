@@ -1,0 +1,70 @@
+#!/bin/sh
+# geo2grid bench: 10^4 to 10^6 survey points of the analytic stone field
+# (tools/geo2grid/tests/stone_field.h: 25 m x 5 m, 20 paraboloid stones)
+# onto a 2 cm grid (1251 x 251 nodes), beside GDAL's gdal_grid -a linear on
+# the same points. Prints seconds, points per second, peak memory and the
+# height error of each grid against the analytic surface. Asserts nothing
+# about time.
+#
+#   sh tests/bench/bench_geo2grid.sh BUILD_DIR
+#
+# gdal_grid runs at 10^4 and 10^5 points only (at 10^6 it was measured at
+# 108 s and 750 MB here); G2G_BENCH_GDAL_1M=1 runs it at 10^6 too.
+set -eu
+build=$1
+g2g=$build/bin/geo2grid
+synth=$build/geo2grid/g2g_synth
+work=$build/bench/geo2grid.work
+mkdir -p "$work"
+
+# Seconds and peak resident kilobytes of a command, through GNU time when
+# there is one.
+timed() {
+  if [ -x /usr/bin/time ]; then
+    /usr/bin/time -f '%e %M' -o "$work/time" "$@" >/dev/null 2>"$work/stderr" || {
+      cat "$work/stderr" >&2
+      return 1
+    }
+  else
+    s=$(date +%s.%N)
+    "$@" >/dev/null 2>"$work/stderr" || return 1
+    e=$(date +%s.%N)
+    echo "$(echo "$e - $s" | bc) 0" >"$work/time"
+  fi
+  read -r secs kb <"$work/time"
+}
+
+row() { # tool n secs kb errors
+  printf '%-22s %8s %8.2f %11.0f %8.0f   %s\n' "$1" "$2" "$3" "$(echo "$2 / $3" | bc -l)" \
+    "$(echo "$4 / 1024" | bc -l)" "$5"
+}
+
+printf '%-22s %8s %8s %11s %8s   %s\n' tool points seconds points/s "peak MB" \
+  "height error against the analytic surface (2 cm grid, 1251 x 251 nodes)"
+for n in 10000 100000 1000000; do
+  "$synth" random "$n" >"$work/p$n.xyz"
+  for interp in linear cubic; do
+    timed "$g2g" --quiet --no-progress --interp "$interp" --crop 0,25,0,5 "$work/p$n.xyz" \
+      -o "$work/g$n-$interp.grid"
+    row "geo2grid --interp $interp" "$n" "$secs" "$kb" "$("$synth" error "$work/g$n-$interp.grid")"
+  done
+  if command -v gdal_grid >/dev/null 2>&1 &&
+    { [ "$n" -le 100000 ] || [ "${G2G_BENCH_GDAL_1M:-0}" = 1 ]; }; then
+    { echo x,y,z; tr ' ' ',' <"$work/p$n.xyz"; } >"$work/p$n.csv"
+    cat >"$work/p$n.vrt" <<EOF
+<OGRVRTDataSource><OGRVRTLayer name="p$n"><SrcDataSource>$work/p$n.csv</SrcDataSource>
+<GeometryType>wkbPoint</GeometryType><GeometryField encoding="PointFromColumns" x="x" y="y" z="z"/>
+</OGRVRTLayer></OGRVRTDataSource>
+EOF
+    # Pixel centres on the same nodes: the extent is half a cell wider.
+    timed gdal_grid -q -a linear -txe -0.01 25.01 -tye -0.01 5.01 -outsize 1251 251 \
+      -ot Float64 -of GTiff -l "p$n" "$work/p$n.vrt" "$work/gdal$n.tif"
+    gdal_translate -q -of AAIGrid "$work/gdal$n.tif" "$work/gdal$n.asc"
+    row "gdal_grid -a linear" "$n" "$secs" "$kb" "$("$synth" error "$work/gdal$n.asc")"
+  elif ! command -v gdal_grid >/dev/null 2>&1; then
+    echo "gdal_grid: not installed (Debian gdal-bin): no comparison"
+  else
+    echo "gdal_grid -a linear   $n: skipped (108 s and 750 MB here; G2G_BENCH_GDAL_1M=1 runs it)"
+  fi
+done
+rm -f "$work"/*.xyz "$work"/*.csv

@@ -1,0 +1,78 @@
+# geo2grid: survey data to terrain grids (docs/geo2grid.md).
+#
+#   $(BUILD)/bin/geo2grid              the tool
+#   $(BUILD)/tests/test_geo2grid_core  its unit tests (cmocka; in TEST_PROGS)
+#   $(BUILD)/geo2grid/g2g_synth        surveys of analytic stone fields, and
+#                                      grid errors against them (tests, bench)
+#   $(BUILD)/tracks/track*.grid        the report's P10 tracks (tracks/*.job)
+#   $(BUILD)/bench/bench_geo2grid      make bench: points per second and
+#                                      memory beside gdal_grid
+#
+# The readers are plain C so that tests/fuzz/fuzz_geo2grid_*.c can include
+# them; the gradient fit is C++ (Eigen); Qhull triangulates.
+
+G2G_DIR     := tools/geo2grid
+G2G_BUILD   := $(BUILD)/geo2grid
+G2G_C_SRC   := $(filter-out $(G2G_DIR)/main.c,$(sort $(wildcard $(G2G_DIR)/*.c)))
+G2G_CXX_SRC := $(sort $(wildcard $(G2G_DIR)/*.cpp))
+G2G_OBJ     := $(patsubst $(G2G_DIR)/%.c,$(G2G_BUILD)/%.o,$(G2G_C_SRC)) \
+               $(patsubst $(G2G_DIR)/%.cpp,$(G2G_BUILD)/%.o,$(G2G_CXX_SRC))
+G2G_HDR     := $(wildcard $(G2G_DIR)/*.h)
+G2G_BIN     := $(BUILD)/bin/geo2grid
+G2G_TEST    := $(BUILD)/tests/test_geo2grid_core
+G2G_SYNTH   := $(G2G_BUILD)/g2g_synth
+# Eigen's headers as system headers: their own warnings are not ours.
+G2G_EIGEN   := $(patsubst -I%,-isystem %,$(or $(shell pkg-config --cflags eigen3 2>/dev/null),-I/usr/include/eigen3))
+G2G_LIBS    := $(LIB_A) -lqhull_r $(LIB_LIBS) -lpthread
+
+$(G2G_BUILD)/%.o: $(G2G_DIR)/%.c $(G2G_HDR) $(LIB_HDR)
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) $(CFLAGS_ALL) -c $< -o $@
+
+$(G2G_BUILD)/%.o: $(G2G_DIR)/%.cpp $(G2G_HDR)
+	@mkdir -p $(@D)
+	$(CXX) $(CPPFLAGS) $(G2G_EIGEN) $(CXXFLAGS_ALL) -c $< -o $@
+
+$(G2G_BUILD)/tests/%.o: $(G2G_DIR)/tests/%.c $(wildcard $(G2G_DIR)/tests/*.h) $(G2G_HDR) $(LIB_HDR)
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) -I$(G2G_DIR) -Itests/unit $(CFLAGS_ALL) -c $< -o $@
+
+$(G2G_BIN): $(G2G_BUILD)/main.o $(G2G_OBJ) $(LIB_A)
+	@mkdir -p $(@D)
+	$(CXX) $(LDFLAGS_ALL) -o $@ $(G2G_BUILD)/main.o $(G2G_OBJ) $(G2G_LIBS)
+
+$(G2G_TEST): $(G2G_BUILD)/tests/test_geo2grid_core.o $(G2G_BUILD)/tests/stone_field.o $(G2G_OBJ) $(LIB_A)
+	@mkdir -p $(@D)
+	$(CXX) $(LDFLAGS_ALL) -o $@ $(filter %.o,$^) $(G2G_LIBS) -lcmocka
+
+$(G2G_SYNTH): $(G2G_BUILD)/tests/g2g_synth.o $(G2G_BUILD)/tests/stone_field.o $(G2G_OBJ) $(LIB_A)
+	@mkdir -p $(@D)
+	$(CXX) $(LDFLAGS_ALL) -o $@ $(filter %.o,$^) $(G2G_LIBS)
+
+# The report's tracks, converted by the tool just built (tracks/README.md).
+G2G_TRACK_JOBS  := $(sort $(wildcard tracks/track*.job))
+G2G_TRACK_GRIDS := $(patsubst tracks/%.job,$(BUILD)/tracks/%.grid,$(G2G_TRACK_JOBS))
+
+$(BUILD)/tracks/%.grid: tracks/%.job tracks/codes.txt $(G2G_BIN)
+	@mkdir -p $(@D)
+	$(G2G_BIN) --quiet --friction-table tracks/codes.txt $$(cat tracks/$*.options 2>/dev/null) \
+	  $< -o $@
+
+.PHONY: tracks
+tracks: $(G2G_TRACK_GRIDS)
+
+# make bench runs every program in BENCH_PROGS: this one is a shell script.
+G2G_BENCH := $(BUILD)/bench/bench_geo2grid
+$(G2G_BENCH): tests/bench/bench_geo2grid.sh $(G2G_BIN) $(G2G_SYNTH)
+	@mkdir -p $(@D)
+	printf '#!/bin/sh\nexec sh %s %s\n' $(abspath tests/bench/bench_geo2grid.sh) $(abspath $(BUILD)) > $@
+	chmod +x $@
+
+BINS        += $(G2G_BIN) $(G2G_TEST) $(G2G_SYNTH) $(G2G_TRACK_GRIDS) $(G2G_BENCH)
+TEST_PROGS  += $(G2G_TEST)
+BENCH_PROGS += $(G2G_BENCH)
+
+# The fuzz targets (tests/fuzz/fuzz_geo2grid_*.c, built by the top-level
+# rule) include the readers' sources: rebuild them when those change.
+G2G_FUZZ := $(patsubst tests/fuzz/%.c,$(BUILD)/fuzz/%,$(wildcard tests/fuzz/fuzz_geo2grid_*.c))
+$(G2G_FUZZ): $(wildcard $(G2G_DIR)/*.c) $(G2G_HDR)

@@ -1,0 +1,439 @@
+/* The Delaunay triangulation of the survey's plan positions, by Qhull
+ * (reentrant libqhull_r): the lower hull of the points lifted onto a
+ * paraboloid. Options as scipy.spatial.Delaunay uses them: Qbb scales the
+ * lifted coordinate, Qc keeps coplanar points, Qz adds a point at infinity
+ * for cospherical input (a regular grid), Q12 allows wide facets from
+ * such input, Qt triangulates the non-simplicial facets. Qhull's messages
+ * are caught so that a failure is one line.
+ *
+ * Qhull's time per point grows with the input (4 us a point at 5000
+ * points, 13 us at 10^6 here: the caches), so a large survey is cut into
+ * tiles of about TILE_POINTS points, each triangulated with its neighbours
+ * out to a margin, on two threads or more. A tile keeps a triangle when the
+ * triangle's circumcentre lies in the tile and its circumcircle (within
+ * the survey's box) lies inside what the tile triangulated: then no point
+ * of the whole survey is inside the circle, so the triangle is Delaunay
+ * for the whole survey, and every triangle is kept by exactly one tile. A
+ * tile with triangles it cannot certify is redone with a doubled margin.
+ * The union is checked (its area is the convex hull's and its boundary is
+ * the hull's perimeter, so there is no gap and no overlap); if anything is
+ * off, the whole survey goes to one Qhull run instead. That happens when
+ * the hull has edges much longer than the points' spacing (a survey that
+ * did not walk its own edges: the slivers along them have circumcircles
+ * reaching across many tiles), and costs time, not correctness. */
+#include <math.h>
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include <libqhull_r/qhull_ra.h>
+
+#include "g2g_interp.h"
+
+#define TILE_POINTS 3000
+#define TILED_FROM 40000 /* below this one Qhull run is as fast */
+#define MAX_THREADS 8
+
+/* A growing list of triangles (global vertex ids). */
+typedef struct {
+  uint32_t (*t)[3];
+  size_t n, cap;
+} tri_list;
+
+static int tri_push(tri_list *l, uint32_t a, uint32_t b, uint32_t c) {
+  if (l->n == l->cap) {
+    size_t cap = l->cap ? 2 * l->cap : 1024;
+    void *q = realloc(l->t, cap * sizeof *l->t);
+    if (!q) return -1;
+    l->t = q;
+    l->cap = cap;
+  }
+  l->t[l->n][0] = a;
+  l->t[l->n][1] = b;
+  l->t[l->n][2] = c;
+  l->n++;
+  return 0;
+}
+
+/* What a triangle from a Qhull run is told to. keep(): 1 keep, 0 drop,
+ * -1 uncertified (the run must be redone wider). */
+typedef int (*tri_filter)(void *user, const uint32_t v[3]);
+
+/* One Qhull run over n points (coordinates xy, global ids id, or the
+ * point's own index when id is NULL); triangles the filter keeps go to
+ * out. Returns 0, 1 when a triangle was uncertified, -1 on failure. */
+static int qhull_run(coordT *xy, const uint32_t *id, size_t n, tri_filter keep, void *user,
+                     tri_list *out, char *err, size_t errsize) {
+  char *msg = NULL;
+  size_t msglen = 0;
+  FILE *errfile = open_memstream(&msg, &msglen);
+  if (!errfile) {
+    snprintf(err, errsize, "cannot set up Qhull's message stream");
+    return -1;
+  }
+  qhT qh_qh;
+  qhT *qh = &qh_qh;
+  QHULL_LIB_CHECK
+  qh_zero(qh, errfile);
+  char options[] = "qhull d Qbb Qc Qz Q12 Qt";
+  int exitcode = qh_new_qhull(qh, 2, (int)n, xy, False, options, NULL, errfile);
+  int rc = 0;
+  if (exitcode) {
+    fflush(errfile);
+    const char *text = msg && *msg ? msg : "unknown error";
+    size_t len = strcspn(text, "\n");
+    snprintf(err, errsize,
+             "Qhull could not triangulate the %zu points (are they all on a line?): %.*s", n,
+             (int)(len > 200 ? 200 : len), text);
+    rc = -1;
+  } else {
+    facetT *facet;
+    vertexT *vertex, **vertexp;
+    FORALLfacets {
+      if (facet->upperdelaunay) continue;
+      uint32_t v[3];
+      int k = 0, bad = 0;
+      FOREACHvertex_(facet->vertices) {
+        int p = qh_pointid(qh, vertex->point);
+        if (k < 3 && p >= 0 && (size_t)p < n) v[k] = id ? id[p] : (uint32_t)p;
+        else bad = 1;
+        k++;
+      }
+      if (bad || k != 3) continue;
+      int verdict = keep ? keep(user, v) : 1;
+      if (verdict < 0) {
+        rc = 1;
+        break;
+      }
+      if (verdict && tri_push(out, v[0], v[1], v[2])) {
+        snprintf(err, errsize, "out of memory for the triangulation");
+        rc = -1;
+        break;
+      }
+    }
+  }
+  int curlong, totlong;
+  qh_freeqhull(qh, !qh_ALL);
+  qh_memfreeshort(qh, &curlong, &totlong);
+  fclose(errfile);
+  free(msg);
+  return rc;
+}
+
+/* --- tiles ------------------------------------------------------------------ */
+
+typedef struct {
+  const g2g_mesh *m;
+  double x0, y0, x1, y1; /* the survey's box */
+  double tw, th;         /* tile size */
+  size_t tx, ty;         /* tiles across and up */
+  size_t *start;         /* points of tile t: list[start[t] .. start[t+1]) */
+  uint32_t *list;
+  double margin0;
+  tri_list *result; /* one per tile */
+  int *failed;      /* per tile: could not be certified */
+  size_t next;      /* the next tile to do */
+  pthread_mutex_t lock;
+  char err[256];
+  int error;
+} tiling;
+
+typedef struct {
+  const tiling *w;
+  size_t tile, ti, tj;
+  double lx, hx, ly, hy; /* what this run triangulated (open sides: the box's) */
+} tile_run;
+
+static size_t tile_of(const tiling *w, double v, double o, double size, size_t n) {
+  (void)w;
+  double f = floor((v - o) / size);
+  return f < 0 ? 0 : f >= (double)n ? n - 1 : (size_t)f;
+}
+
+/* The circumcircle of triangle v, certified against the run's region. */
+static int tile_keep(void *user, const uint32_t v[3]) {
+  const tile_run *r = user;
+  const tiling *w = r->w;
+  const g2g_point *a = &w->m->pts[v[0]], *b = &w->m->pts[v[1]], *c = &w->m->pts[v[2]];
+  double bx = b->x - a->x, by = b->y - a->y, cx = c->x - a->x, cy = c->y - a->y;
+  double det = 2 * (bx * cy - by * cx);
+  double scale = fabs(bx) + fabs(by) + fabs(cx) + fabs(cy);
+  if (!(fabs(det) > 1e-12 * scale * scale)) return 0; /* no area: the mesh drops it anyway */
+  double b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
+  double ux = (cy * b2 - by * c2) / det, uy = (bx * c2 - cx * b2) / det;
+  double ox = a->x + ux, oy = a->y + uy, rad = hypot(ux, uy) * (1 + 1e-9);
+  if (tile_of(w, ox, w->x0, w->tw, w->tx) != r->ti || tile_of(w, oy, w->y0, w->th, w->ty) != r->tj)
+    return 0; /* another tile's */
+  /* The circle within the survey's box (no point lies outside it): its
+   * extent across from the band it covers up and down, and back. */
+  double ylo = fmax(oy - rad, w->y0), yhi = fmin(oy + rad, w->y1);
+  if (ylo > yhi) return 1;
+  double dy = oy < ylo ? ylo - oy : oy > yhi ? oy - yhi : 0;
+  double hw = sqrt(fmax(rad * rad - dy * dy, 0));
+  double xlo = fmax(ox - hw, w->x0), xhi = fmin(ox + hw, w->x1);
+  if (xlo > xhi) return 1;
+  double dx = ox < xlo ? xlo - ox : ox > xhi ? ox - xhi : 0;
+  double hh = sqrt(fmax(rad * rad - dx * dx, 0));
+  ylo = fmax(oy - hh, w->y0);
+  yhi = fmin(oy + hh, w->y1);
+  return xlo >= r->lx && xhi <= r->hx && ylo >= r->ly && yhi <= r->hy ? 1 : -1;
+}
+
+/* Triangulates one tile, widening the margin until every triangle it owns
+ * is certified (up to 7 doublings). 0, 1 if it could not, -1 on failure. */
+static int do_tile(tiling *w, size_t t, char *err, size_t errsize) {
+  tile_run r;
+  r.w = w;
+  r.tile = t;
+  r.ti = t % w->tx;
+  r.tj = t / w->tx;
+  double margin = w->margin0;
+  for (int attempt = 0; attempt < 8; attempt++, margin *= 2) {
+    r.lx = r.ti == 0 ? -INFINITY : w->x0 + (double)r.ti * w->tw - margin;
+    r.hx = r.ti + 1 == w->tx ? INFINITY : w->x0 + (double)(r.ti + 1) * w->tw + margin;
+    r.ly = r.tj == 0 ? -INFINITY : w->y0 + (double)r.tj * w->th - margin;
+    r.hy = r.tj + 1 == w->ty ? INFINITY : w->y0 + (double)(r.tj + 1) * w->th + margin;
+    size_t i0 = tile_of(w, r.lx, w->x0, w->tw, w->tx), i1 = tile_of(w, r.hx, w->x0, w->tw, w->tx);
+    size_t j0 = tile_of(w, r.ly, w->y0, w->th, w->ty), j1 = tile_of(w, r.hy, w->y0, w->th, w->ty);
+    size_t cap = 0;
+    for (size_t j = j0; j <= j1; j++)
+      cap += w->start[j * w->tx + i1 + 1] - w->start[j * w->tx + i0];
+    coordT *xy = malloc((cap ? cap : 1) * 2 * sizeof *xy);
+    uint32_t *id = malloc((cap ? cap : 1) * sizeof *id);
+    if (!xy || !id) {
+      free(xy);
+      free(id);
+      snprintf(err, errsize, "out of memory for the triangulation");
+      return -1;
+    }
+    size_t n = 0;
+    for (size_t j = j0; j <= j1; j++)
+      for (size_t s = w->start[j * w->tx + i0]; s < w->start[j * w->tx + i1 + 1]; s++) {
+        const g2g_point *p = &w->m->pts[w->list[s]];
+        if (p->x < r.lx || p->x > r.hx || p->y < r.ly || p->y > r.hy) continue;
+        xy[2 * n] = p->x;
+        xy[2 * n + 1] = p->y;
+        id[n++] = w->list[s];
+      }
+    w->result[t].n = 0;
+    /* Too few points to triangulate: wider, unless that was the last try
+     * (then the tile owns nothing, and the union's check says if it should). */
+    int rc = n >= 3 ? qhull_run(xy, id, n, tile_keep, &r, &w->result[t], err, errsize)
+                    : attempt < 7 ? 1 : 0;
+    free(xy);
+    free(id);
+    if (rc <= 0) return rc;
+  }
+  return 1;
+}
+
+static void *worker(void *arg) {
+  tiling *w = arg;
+  char err[256];
+  for (;;) {
+    pthread_mutex_lock(&w->lock);
+    size_t t = w->error ? w->tx * w->ty : w->next++;
+    pthread_mutex_unlock(&w->lock);
+    if (t >= w->tx * w->ty) return NULL;
+    int rc = do_tile(w, t, err, sizeof err);
+    if (rc != 0) {
+      pthread_mutex_lock(&w->lock);
+      if (rc < 0 && !w->error) {
+        w->error = 1;
+        snprintf(w->err, sizeof w->err, "%s", err);
+      }
+      w->failed[t] = 1;
+      pthread_mutex_unlock(&w->lock);
+    }
+  }
+}
+
+static double cross3(const g2g_point *o, const g2g_point *a, const g2g_point *b) {
+  return (a->x - o->x) * (b->y - o->y) - (a->y - o->y) * (b->x - o->x);
+}
+
+static int cmp_xy(const void *pa, const void *pb) {
+  const g2g_point *a = pa, *b = pb;
+  if (a->x != b->x) return a->x < b->x ? -1 : 1;
+  return (a->y > b->y) - (a->y < b->y);
+}
+
+/* Area and perimeter of the convex hull (Andrew's monotone chain). */
+static int hull_measure(const g2g_mesh *m, double *area, double *perimeter) {
+  size_t n = m->npts, k = 0;
+  g2g_point *p = malloc(n * sizeof *p), *h = malloc(2 * n * sizeof *h);
+  if (!p || !h) {
+    free(p);
+    free(h);
+    return -1;
+  }
+  memcpy(p, m->pts, n * sizeof *p);
+  qsort(p, n, sizeof *p, cmp_xy);
+  for (size_t i = 0; i < n; i++) {
+    while (k >= 2 && cross3(&h[k - 2], &h[k - 1], &p[i]) <= 0) k--;
+    h[k++] = p[i];
+  }
+  for (size_t i = n - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && cross3(&h[k - 2], &h[k - 1], &p[i]) <= 0) k--;
+    h[k++] = p[i];
+  }
+  double a = 0, per = 0;
+  for (size_t i = 0; i + 1 < k; i++) {
+    a += h[i].x * h[i + 1].y - h[i + 1].x * h[i].y;
+    per += hypot(h[i + 1].x - h[i].x, h[i + 1].y - h[i].y);
+  }
+  *area = 0.5 * a;
+  *perimeter = per;
+  free(p);
+  free(h);
+  return 0;
+}
+
+/* The union of the tiles is a triangulation of the hull: same area, and
+ * its boundary edges add up to the hull's perimeter (a gap or an overlap
+ * inside adds boundary). */
+static int union_is_whole(const g2g_mesh *m, g2g_topology *keep, g2g_diag *d) {
+  double area = 0;
+  for (size_t t = 0; t < m->ntri; t++)
+    area += 0.5 * fabs(cross3(&m->pts[m->tri[t][0]], &m->pts[m->tri[t][1]], &m->pts[m->tri[t][2]]));
+  double harea, hper;
+  if (hull_measure(m, &harea, &hper)) return 0;
+  if (!(fabs(area - harea) <= 1e-9 * harea)) return 0;
+  g2g_topology topo;
+  g2g_diag quiet = {.quiet = 1};
+  if (g2g_topology_build(m, &topo, &quiet)) return 0;
+  double per = 0;
+  for (size_t t = 0; t < topo.ntri; t++)
+    for (int c = 0; c < 3; c++)
+      if (topo.nbr[t][c] < 0) {
+        const g2g_point *a = &m->pts[topo.tri[t][(c + 1) % 3]], *b = &m->pts[topo.tri[t][(c + 2) % 3]];
+        per += hypot(b->x - a->x, b->y - a->y);
+      }
+  (void)d;
+  int whole = fabs(per - hper) <= 1e-9 * hper;
+  if (whole && keep) *keep = topo; /* the caller needs it next: not built twice */
+  else g2g_topology_free(&topo);
+  return whole;
+}
+
+static int tiled(g2g_mesh *m, g2g_topology *topo, g2g_diag *d) {
+  tiling w;
+  memset(&w, 0, sizeof w);
+  w.m = m;
+  w.x0 = w.y0 = INFINITY;
+  w.x1 = w.y1 = -INFINITY;
+  for (size_t k = 0; k < m->npts; k++) {
+    w.x0 = fmin(w.x0, m->pts[k].x);
+    w.x1 = fmax(w.x1, m->pts[k].x);
+    w.y0 = fmin(w.y0, m->pts[k].y);
+    w.y1 = fmax(w.y1, m->pts[k].y);
+  }
+  double W = w.x1 - w.x0, H = w.y1 - w.y0;
+  if (!(W > 0 && H > 0)) return 1;
+  double tiles = ceil((double)m->npts / TILE_POINTS);
+  w.tx = (size_t)fmax(1, round(sqrt(tiles * W / H)));
+  w.ty = (size_t)fmax(1, ceil(tiles / (double)w.tx));
+  /* Tiles a little larger than the box, and off its round numbers, so
+   * that circumcentres of a regular grid do not fall on tile edges. */
+  w.tw = W * 1.0000314159 / (double)w.tx;
+  w.th = H * 1.0000314159 / (double)w.ty;
+  w.x0 -= W * 1.27e-5;
+  w.y0 -= H * 1.27e-5;
+  w.x1 += W * 1.27e-5;
+  w.y1 += H * 1.27e-5;
+  /* Margin: two and a half mean spacings (a tile that needs more doubles it). */
+  w.margin0 = 2.5 * sqrt(W * H / (double)m->npts);
+  size_t nt = w.tx * w.ty;
+  w.start = calloc(nt + 1, sizeof *w.start);
+  w.list = malloc(m->npts * sizeof *w.list);
+  w.result = calloc(nt, sizeof *w.result);
+  w.failed = calloc(nt, sizeof *w.failed);
+  int rc = -1;
+  if (!w.start || !w.list || !w.result || !w.failed) {
+    g2g_fail(d, "out of memory for the triangulation");
+    goto done;
+  }
+  for (size_t k = 0; k < m->npts; k++)
+    w.start[tile_of(&w, m->pts[k].y, w.y0, w.th, w.ty) * w.tx + tile_of(&w, m->pts[k].x, w.x0, w.tw, w.tx) + 1]++;
+  for (size_t t = 0; t < nt; t++) w.start[t + 1] += w.start[t];
+  for (size_t k = 0; k < m->npts; k++) {
+    size_t t = tile_of(&w, m->pts[k].y, w.y0, w.th, w.ty) * w.tx + tile_of(&w, m->pts[k].x, w.x0, w.tw, w.tx);
+    w.list[w.start[t]++] = (uint32_t)k;
+  }
+  for (size_t t = nt; t > 0; t--) w.start[t] = w.start[t - 1];
+  w.start[0] = 0;
+  pthread_mutex_init(&w.lock, NULL);
+  long cpus = sysconf(_SC_NPROCESSORS_ONLN);
+  int nthreads = cpus < 1 ? 1 : cpus > MAX_THREADS ? MAX_THREADS : (int)cpus;
+  pthread_t th[MAX_THREADS];
+  int started = 0;
+  for (int k = 1; k < nthreads; k++)
+    if (pthread_create(&th[k], NULL, worker, &w) == 0) started++;
+  worker(&w);
+  for (int k = 1; k <= started; k++) pthread_join(th[k], NULL);
+  pthread_mutex_destroy(&w.lock);
+  if (w.error) {
+    g2g_fail(d, "%s", w.err);
+    goto done;
+  }
+  rc = 1;
+  for (size_t t = 0; t < nt; t++)
+    if (w.failed[t]) goto done; /* uncertified: one run for all */
+  m->ntri = 0;
+  for (size_t t = 0; t < nt; t++)
+    for (size_t k = 0; k < w.result[t].n; k++)
+      if (g2g_mesh_add_tri(m, w.result[t].t[k][0], w.result[t].t[k][1], w.result[t].t[k][2], -1)) {
+        g2g_fail(d, "out of memory for the triangulation");
+        rc = -1;
+        goto done;
+      }
+  rc = union_is_whole(m, topo, d) ? 0 : 1;
+done:
+  if (w.result)
+    for (size_t t = 0; t < nt; t++) free(w.result[t].t);
+  free(w.result);
+  free(w.failed);
+  free(w.start);
+  free(w.list);
+  return rc;
+}
+
+int g2g_delaunay_tiles(g2g_mesh *m, int tiles, g2g_topology *topo, g2g_diag *d) {
+  size_t n = m->npts;
+  if (n < 3) return g2g_fail(d, "%zu points: a triangulation needs at least 3", n);
+  if (n > 0x7fffffff) return g2g_fail(d, "%zu points are too many for Qhull", n);
+  m->ntri = 0;
+  int fell_back = 0;
+  if (tiles > 0 || (tiles < 0 && n >= TILED_FROM)) {
+    int rc = tiled(m, topo, d);
+    if (rc <= 0) return rc;
+    m->ntri = 0; /* the tiles did not fit together: all at once */
+    fell_back = 1;
+  }
+  coordT *xy = malloc(2 * n * sizeof *xy);
+  if (!xy) return g2g_fail(d, "out of memory for the triangulation");
+  for (size_t k = 0; k < n; k++) {
+    xy[2 * k] = m->pts[k].x;
+    xy[2 * k + 1] = m->pts[k].y;
+  }
+  tri_list all = {0};
+  char err[256];
+  int rc = qhull_run(xy, NULL, n, NULL, NULL, &all, err, sizeof err);
+  free(xy);
+  if (rc) {
+    free(all.t);
+    return g2g_fail(d, "%s", err);
+  }
+  for (size_t k = 0; k < all.n && rc == 0; k++)
+    if (g2g_mesh_add_tri(m, all.t[k][0], all.t[k][1], all.t[k][2], -1))
+      rc = g2g_fail(d, "out of memory for the triangulation");
+  free(all.t);
+  if (!rc && m->ntri == 0) rc = g2g_fail(d, "Qhull made no triangles of the %zu points", n);
+  return rc ? rc : fell_back;
+}
+
+int g2g_delaunay(g2g_mesh *m, g2g_diag *d) {
+  return g2g_delaunay_tiles(m, -1, NULL, d) < 0 ? -1 : 0;
+}

@@ -1,0 +1,82 @@
+/* geo2grid: the types its parts share (a survey as points and, when the
+ * input is a mesh, triangles), the diagnostics that the readers fill, and
+ * small helpers for growing arrays and parsing numbers.
+ *
+ * Coordinates are kept as the survey gave them until the frame is chosen:
+ * x = easting, y = northing, z = elevation (Geodimeter labels 38, 37, 39),
+ * metres. Everything here is plain C so that the fuzz targets can include
+ * the readers directly. */
+#ifndef G2G_H
+#define G2G_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* One surveyed point. mu < 0: no friction given for it. */
+typedef struct {
+  double x, y, z, mu;
+} g2g_point;
+
+/* A survey: points and, for mesh inputs (ADAMS, OBJ, grids), triangles
+ * that index them with a friction per triangle (< 0: none given). */
+typedef struct {
+  g2g_point *pts;
+  size_t npts, cap_pts;
+  uint32_t (*tri)[3];
+  double *tri_mu;
+  size_t ntri, cap_tri;
+} g2g_mesh;
+
+/* Where messages go. The first error is kept in error[] as one line,
+ * "FILE:LINE: label/field: what is wrong"; warnings are printed to stderr
+ * (the first max_warnings of them, then a count) unless quiet. */
+typedef struct {
+  char error[512];
+  int quiet;
+  size_t warnings;
+  size_t max_warnings; /* 0: the default, 20 */
+} g2g_diag;
+
+#if defined(__GNUC__)
+#define G2G_PRINTF(a, b) __attribute__((format(printf, a, b)))
+#else
+#define G2G_PRINTF(a, b)
+#endif
+
+/* Stores the error (the first one only) and returns -1. */
+int g2g_fail(g2g_diag *d, const char *fmt, ...) G2G_PRINTF(2, 3);
+void g2g_warn(g2g_diag *d, const char *fmt, ...) G2G_PRINTF(2, 3);
+/* Prints "N more warnings" when some were not shown. */
+void g2g_warn_summary(g2g_diag *d);
+
+void g2g_mesh_init(g2g_mesh *m);
+void g2g_mesh_free(g2g_mesh *m);
+int g2g_mesh_add_point(g2g_mesh *m, double x, double y, double z, double mu);
+int g2g_mesh_add_tri(g2g_mesh *m, uint32_t a, uint32_t b, uint32_t c, double mu);
+
+/* The whole file in memory, NUL-terminated (len excludes the NUL). */
+int g2g_read_file(const char *path, char **data, size_t *len, g2g_diag *d);
+
+/* A strict number: the whole token [s, s+n) is one finite decimal number.
+ * Returns 0 on success, -1 otherwise. */
+int g2g_parse_number(const char *s, size_t n, double *out);
+
+/* Cuts the next line out of [*pos, end): returns its start and length
+ * (LF or CRLF stripped), advances *pos; returns NULL at the end. */
+const char *g2g_next_line(const char **pos, const char *end, size_t *len);
+
+/* Case-insensitive comparison of a token with a NUL-terminated word. */
+int g2g_token_is(const char *s, size_t n, const char *word);
+
+/* Writes a printable, quoted, shortened copy of a token into buf (for
+ * messages about bad input: never more than about 40 characters). */
+const char *g2g_quote(char *buf, size_t size, const char *s, size_t n);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

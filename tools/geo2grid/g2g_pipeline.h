@@ -1,0 +1,69 @@
+/* geo2grid: the whole conversion from a survey (in survey coordinates) to
+ * grid layers in the chosen frame, and the text of its provenance. The
+ * command line, the tests and the bench all run it. */
+#ifndef G2G_PIPELINE_H
+#define G2G_PIPELINE_H
+
+#include "g2g.h"
+#include "g2g_interp.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* The grid's frame. Survey frame (track == 0): x = easting, y = northing.
+ * Track frame: origin (oe, on) in survey coordinates, x axis at angle
+ * (radians, counter-clockwise from easting), y to its left:
+ *   x =  cos a (E - oe) + sin a (N - on),   y = -sin a (E - oe) + cos a (N - on). */
+typedef struct {
+  int track;
+  double oe, on, angle;
+  int crop; /* grid limited to [cx0, cx1] x [cy0, cy1] of the frame */
+  double cx0, cx1, cy0, cy1;
+} g2g_frame;
+
+void g2g_frame_apply(const g2g_frame *f, double e, double n, double *x, double *y);
+/* The frame in words, for the provenance. */
+void g2g_frame_describe(const g2g_frame *f, char *buf, size_t size);
+
+enum { G2G_OUTSIDE_NEAREST = 0, G2G_OUTSIDE_REFUSE = 1 };
+
+typedef struct {
+  double cell;        /* grid spacing, dx = dy (m) */
+  int method;         /* G2G_LINEAR or G2G_CLOUGH_TOCHER */
+  int outside;        /* G2G_OUTSIDE_* */
+  double mu_default;  /* friction where none is given */
+  double smooth_eps;  /* > 0: the report's smoothing */
+  int smooth_passes;
+  int delaunay;       /* triangulate mesh inputs anew */
+  g2g_frame frame;
+  g2g_progress_fn progress; /* (user, fraction of the stage); stage names below */
+  void (*stage)(void *user, const char *name);
+  void *user;
+} g2g_options;
+
+typedef struct {
+  g2g_grid grid;       /* layers; node (i, j) at (x0 + i dx, y0 + j dy) of the frame */
+  double x0, y0;
+  g2g_mesh mesh;       /* the triangulated survey, in the frame, local to (x0, y0) */
+  g2g_topology topo;
+  double *gx, *gy;     /* vertex gradients (Clough-Tocher) */
+  size_t points_in, duplicates;
+  int triangulated;    /* 1: Delaunay here, 0: the input's own triangles */
+} g2g_result;
+
+/* Runs it all. survey: points (and triangles of mesh inputs) in survey
+ * coordinates; it is consumed (moved into the result). */
+int g2g_run(g2g_mesh *survey, const g2g_options *o, g2g_result *r, g2g_diag *d);
+void g2g_result_free(g2g_result *r);
+
+/* Provenance text: what the grid came from and how (malloc'd). inputs:
+ * one line describing the inputs; codes: the point codes' friction
+ * ("" if none). */
+char *g2g_provenance(const g2g_result *r, const g2g_options *o, const char *inputs,
+                     const char *codes);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

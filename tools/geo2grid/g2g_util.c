@@ -1,0 +1,197 @@
+/* Diagnostics, growing arrays, whole-file reading and strict number
+ * parsing shared by geo2grid's readers. */
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "g2g.h"
+
+int g2g_fail(g2g_diag *d, const char *fmt, ...) {
+  if (d && !d->error[0]) {
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(d->error, sizeof d->error, fmt, ap);
+    va_end(ap);
+  }
+  return -1;
+}
+
+void g2g_warn(g2g_diag *d, const char *fmt, ...) {
+  if (!d) return;
+  size_t max = d->max_warnings ? d->max_warnings : 20;
+  d->warnings++;
+  if (d->quiet || d->warnings > max) return;
+  va_list ap;
+  va_start(ap, fmt);
+  fputs("geo2grid: warning: ", stderr);
+  vfprintf(stderr, fmt, ap);
+  fputc('\n', stderr);
+  va_end(ap);
+}
+
+void g2g_warn_summary(g2g_diag *d) {
+  size_t max = d->max_warnings ? d->max_warnings : 20;
+  if (!d->quiet && d->warnings > max)
+    fprintf(stderr, "geo2grid: warning: %zu more warnings not shown\n", d->warnings - max);
+}
+
+void g2g_mesh_init(g2g_mesh *m) { memset(m, 0, sizeof *m); }
+
+void g2g_mesh_free(g2g_mesh *m) {
+  free(m->pts);
+  free(m->tri);
+  free(m->tri_mu);
+  g2g_mesh_init(m);
+}
+
+/* Doubles the capacity of an array of elem-sized items (at least 64). */
+static int grow(void **p, size_t *cap, size_t need, size_t elem) {
+  if (need <= *cap) return 0;
+  size_t n = *cap ? *cap : 64;
+  while (n < need) {
+    if (n > SIZE_MAX / 2 / elem) return -1;
+    n *= 2;
+  }
+  void *q = realloc(*p, n * elem);
+  if (!q) return -1;
+  *p = q;
+  *cap = n;
+  return 0;
+}
+
+int g2g_mesh_add_point(g2g_mesh *m, double x, double y, double z, double mu) {
+  if (m->npts >= UINT32_MAX) return -1; /* triangles index with 32 bits */
+  if (grow((void **)&m->pts, &m->cap_pts, m->npts + 1, sizeof *m->pts)) return -1;
+  g2g_point *p = &m->pts[m->npts++];
+  p->x = x;
+  p->y = y;
+  p->z = z;
+  p->mu = mu;
+  return 0;
+}
+
+int g2g_mesh_add_tri(g2g_mesh *m, uint32_t a, uint32_t b, uint32_t c, double mu) {
+  if (m->ntri + 1 > m->cap_tri) {
+    size_t cap = m->cap_tri;
+    if (grow((void **)&m->tri, &cap, m->ntri + 1, sizeof *m->tri)) return -1;
+    double *q = realloc(m->tri_mu, cap * sizeof *q);
+    if (!q) return -1;
+    m->tri_mu = q;
+    m->cap_tri = cap;
+  }
+  m->tri[m->ntri][0] = a;
+  m->tri[m->ntri][1] = b;
+  m->tri[m->ntri][2] = c;
+  m->tri_mu[m->ntri] = mu;
+  m->ntri++;
+  return 0;
+}
+
+int g2g_read_file(const char *path, char **data, size_t *len, g2g_diag *d) {
+  *data = NULL;
+  *len = 0;
+  FILE *f = fopen(path, "rb");
+  if (!f) return g2g_fail(d, "%s: cannot open: %s", path, strerror(errno));
+  size_t cap = 1 << 16, n = 0;
+  char *buf = malloc(cap + 1);
+  if (!buf) {
+    fclose(f);
+    return g2g_fail(d, "%s: out of memory", path);
+  }
+  for (;;) {
+    if (n == cap) {
+      char *q = cap < SIZE_MAX / 4 ? realloc(buf, 2 * cap + 1) : NULL;
+      if (!q) {
+        free(buf);
+        fclose(f);
+        return g2g_fail(d, "%s: out of memory", path);
+      }
+      buf = q;
+      cap *= 2;
+    }
+    size_t got = fread(buf + n, 1, cap - n, f);
+    n += got;
+    if (got == 0) break;
+  }
+  int bad = ferror(f);
+  fclose(f);
+  if (bad) {
+    free(buf);
+    return g2g_fail(d, "%s: read error", path);
+  }
+  buf[n] = '\0';
+  *data = buf;
+  *len = n;
+  return 0;
+}
+
+int g2g_parse_number(const char *s, size_t n, double *out) {
+  char tmp[64];
+  if (n == 0 || n >= sizeof tmp) return -1;
+  memcpy(tmp, s, n);
+  tmp[n] = '\0';
+  /* strtod accepts "inf", "nan", hex and leading space; survey files have
+   * none of these, so anything but [+-]digits[.digits][e[+-]digits] is
+   * refused. */
+  size_t k = 0;
+  if (tmp[k] == '+' || tmp[k] == '-') k++;
+  int digits = 0;
+  while (isdigit((unsigned char)tmp[k])) k++, digits++;
+  if (tmp[k] == '.') {
+    k++;
+    while (isdigit((unsigned char)tmp[k])) k++, digits++;
+  }
+  if (!digits) return -1;
+  if (tmp[k] == 'e' || tmp[k] == 'E') {
+    k++;
+    if (tmp[k] == '+' || tmp[k] == '-') k++;
+    if (!isdigit((unsigned char)tmp[k])) return -1;
+    while (isdigit((unsigned char)tmp[k])) k++;
+  }
+  if (tmp[k] != '\0') return -1;
+  errno = 0;
+  double v = strtod(tmp, NULL);
+  if (!isfinite(v)) return -1;
+  *out = v;
+  return 0;
+}
+
+const char *g2g_next_line(const char **pos, const char *end, size_t *len) {
+  const char *s = *pos;
+  if (s >= end) return NULL;
+  const char *nl = memchr(s, '\n', (size_t)(end - s));
+  const char *e = nl ? nl : end;
+  *pos = nl ? nl + 1 : end;
+  if (e > s && e[-1] == '\r') e--;
+  *len = (size_t)(e - s);
+  return s;
+}
+
+int g2g_token_is(const char *s, size_t n, const char *word) {
+  size_t w = strlen(word);
+  if (n != w) return 0;
+  for (size_t k = 0; k < n; k++)
+    if (tolower((unsigned char)s[k]) != tolower((unsigned char)word[k])) return 0;
+  return 1;
+}
+
+const char *g2g_quote(char *buf, size_t size, const char *s, size_t n) {
+  size_t o = 0, limit = size > 48 ? 40 : size - 8;
+  buf[o++] = '\'';
+  for (size_t k = 0; k < n && o < limit; k++) {
+    unsigned char c = (unsigned char)s[k];
+    buf[o++] = (c >= 32 && c < 127) ? (char)c : '?';
+  }
+  if (n > 0 && o >= limit) {
+    buf[o++] = '.';
+    buf[o++] = '.';
+    buf[o++] = '.';
+  }
+  buf[o++] = '\'';
+  buf[o] = '\0';
+  return buf;
+}

@@ -1,0 +1,186 @@
+/* The conversion, stage by stage: frame, grid extent, local coordinates,
+ * merged duplicates, triangles (Qhull's Delaunay, or the input's own),
+ * connectivity, vertex gradients, interpolation onto the nodes, the nodes
+ * outside, smoothing. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "g2g_pipeline.h"
+#include "skog/version.h"
+
+/* Points closer than this in plan are one point (far below any survey's
+ * precision, far above the rounding of coordinates of millions of metres). */
+#define G2G_SAME_POINT 1e-6
+
+#include <time.h>
+
+/* G2G_TIMINGS in the environment: each stage's start on stderr, in
+ * seconds of the process's CPU and wall time (for the bench). */
+static void stage(const g2g_options *o, const char *name) {
+  if (getenv("G2G_TIMINGS")) {
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    fprintf(stderr, "g2g timing: %.3f s wall, %.3f s cpu: %s\n", (double)t.tv_sec + 1e-9 * (double)t.tv_nsec,
+            (double)clock() / CLOCKS_PER_SEC, name);
+  }
+  if (o->stage) o->stage(o->user, name);
+}
+
+/* Node range along one axis: from lo (rounded up to a multiple of cell
+ * unless exact) to at most hi. */
+static int axis_nodes(double lo, double hi, double cell, int exact, double *origin, size_t *n,
+                      const char *axis, g2g_diag *d) {
+  double o = exact ? lo : ceil(lo / cell - 1e-9) * cell + 0.0; /* + 0.0: no -0 */
+  double count = floor((hi - o) / cell + 1e-9) + 1;
+  if (!(count >= 2))
+    return g2g_fail(d, "the grid spans less than two nodes along %s (%.4f to %.4f m at %g m)",
+                    axis, lo, hi, cell);
+  if (count > (double)(1u << 28))
+    return g2g_fail(d, "%.0f nodes along %s are too many (a coarser --cell?)", count, axis);
+  *origin = o;
+  *n = (size_t)count;
+  return 0;
+}
+
+void g2g_result_free(g2g_result *r) {
+  g2g_grid_free(&r->grid);
+  g2g_mesh_free(&r->mesh);
+  g2g_topology_free(&r->topo);
+  free(r->gx);
+  free(r->gy);
+  memset(r, 0, sizeof *r);
+}
+
+int g2g_run(g2g_mesh *survey, const g2g_options *o, g2g_result *r, g2g_diag *d) {
+  memset(r, 0, sizeof *r);
+  r->mesh = *survey;
+  g2g_mesh_init(survey);
+  g2g_mesh *m = &r->mesh;
+  r->points_in = m->npts;
+  if (m->npts < 3) return g2g_fail(d, "%zu points: a surface needs at least 3", m->npts);
+  if (!(o->cell > 0 && isfinite(o->cell)))
+    return g2g_fail(d, "--cell: %g is not a positive spacing", o->cell);
+
+  double lx = INFINITY, hx = -INFINITY, ly = INFINITY, hy = -INFINITY;
+  for (size_t k = 0; k < m->npts; k++) {
+    g2g_point *p = &m->pts[k];
+    g2g_frame_apply(&o->frame, p->x, p->y, &p->x, &p->y);
+    lx = fmin(lx, p->x);
+    hx = fmax(hx, p->x);
+    ly = fmin(ly, p->y);
+    hy = fmax(hy, p->y);
+  }
+  const g2g_frame *f = &o->frame;
+  size_t nx, ny;
+  if (f->crop) {
+    if (!(f->cx1 > f->cx0 && f->cy1 > f->cy0))
+      return g2g_fail(d, "--crop: x %g..%g, y %g..%g is empty", f->cx0, f->cx1, f->cy0,
+                      f->cy1);
+    if (axis_nodes(f->cx0, f->cx1, o->cell, 1, &r->x0, &nx, "x", d) ||
+        axis_nodes(f->cy0, f->cy1, o->cell, 1, &r->y0, &ny, "y", d))
+      return -1;
+  } else if (axis_nodes(lx, hx, o->cell, 0, &r->x0, &nx, "x", d) ||
+             axis_nodes(ly, hy, o->cell, 0, &r->y0, &ny, "y", d)) {
+    return -1;
+  }
+  for (size_t k = 0; k < m->npts; k++) {
+    m->pts[k].x -= r->x0;
+    m->pts[k].y -= r->y0;
+  }
+
+  stage(o, "merging duplicates");
+  size_t dup = g2g_dedupe(m, G2G_SAME_POINT);
+  if (dup == (size_t)-1) return g2g_fail(d, "out of memory");
+  r->duplicates = dup;
+  if (dup)
+    g2g_warn(d, "%zu points at the plan position of an earlier point were merged into it (the first kept)",
+             dup);
+  if (g2g_spatial_sort(m)) return g2g_fail(d, "out of memory");
+  r->triangulated = m->ntri == 0 || o->delaunay;
+  if (r->triangulated) {
+    stage(o, "triangulating (Qhull)");
+    m->ntri = 0;
+    if (g2g_delaunay_tiles(m, -1, &r->topo, d) < 0) return -1;
+  }
+  stage(o, "connecting triangles");
+  if (!r->topo.ntri && g2g_topology_build(m, &r->topo, d)) return -1;
+  if (r->topo.dropped)
+    g2g_warn(d, "%zu triangles with no plan area (vertical or degenerate) were left out",
+             r->topo.dropped);
+  if (!r->topo.ntri) return g2g_fail(d, "no triangle has a plan area");
+  if (o->method == G2G_CLOUGH_TOCHER) {
+    stage(o, "estimating gradients");
+    r->gx = malloc(m->npts * sizeof *r->gx);
+    r->gy = malloc(m->npts * sizeof *r->gy);
+    unsigned char *need = malloc(m->npts ? m->npts : 1);
+    if (!r->gx || !r->gy || !need) {
+      free(need);
+      return g2g_fail(d, "out of memory for the gradients");
+    }
+    /* Only vertices whose triangles give a node (all of them on a grid
+     * as fine as the survey; a fraction on a coarse one). */
+    g2g_needed_vertices(m, &r->topo, nx, ny, o->cell, o->cell, need);
+    int rc = g2g_gradients(m, &r->topo, need, r->gx, r->gy, d);
+    free(need);
+    if (rc) return -1;
+  }
+  if (g2g_grid_alloc(&r->grid, nx, ny, o->cell, o->cell, d)) return -1;
+  stage(o, "interpolating");
+  if (g2g_rasterize(m, &r->topo, r->gx, r->gy, o->method, o->mu_default, &r->grid, o->progress,
+                    o->user, d))
+    return -1;
+  if (r->grid.outside) {
+    if (o->outside == G2G_OUTSIDE_REFUSE)
+      return g2g_fail(d,
+                      "%zu of %zu grid nodes lie outside the surveyed area; --crop inside "
+                      "it, or --outside nearest to fill them",
+                      r->grid.outside, nx * ny);
+    stage(o, "filling nodes outside the survey");
+    if (g2g_fill(m, &r->topo, r->gx, r->gy, o->method, o->mu_default, &r->grid, d)) return -1;
+  }
+  if (o->smooth_eps > 0 && o->smooth_passes > 0 &&
+      g2g_smooth(&r->grid, o->smooth_eps, o->smooth_passes, d))
+    return -1;
+  stage(o, "done");
+  return 0;
+}
+
+char *g2g_provenance(const g2g_result *r, const g2g_options *o, const char *inputs,
+                     const char *codes) {
+  char frame[512];
+  g2g_frame_describe(&o->frame, frame, sizeof frame);
+  const char *method = o->method == G2G_CLOUGH_TOCHER
+                           ? "Clough-Tocher (C1 cubic; vertex gradients by least squares)"
+                           : "linear on triangles";
+  char smooth[96] = "none";
+  if (o->smooth_eps > 0 && o->smooth_passes > 0)
+    snprintf(smooth, sizeof smooth, "epsilon %g, %d pass%s (report Fig. 32, normalised)",
+             o->smooth_eps, o->smooth_passes, o->smooth_passes == 1 ? "" : "es");
+  const char *fmt =
+      "geo2grid " SKOG_VERSION_STRING "\n"
+      "inputs: %s\n"
+      "points: %zu read, %zu merged as duplicates, %zu used\n"
+      "triangles: %zu (%s)\n"
+      "interpolation: %s\n"
+      "frame: %s\n"
+      "grid: %zu x %zu nodes, spacing %g m, first node at x %.4f, y %.4f\n"
+      "outside: %zu nodes outside the surveyed area%s\n"
+      "smoothing: %s\n"
+      "friction: default %g%s%s\n";
+  const char *out_rule = r->grid.outside ? ", filled from the nearest boundary point" : "";
+  size_t used = r->mesh.npts;
+  int n = snprintf(NULL, 0, fmt, inputs, r->points_in, r->duplicates, used, r->topo.ntri,
+                   r->triangulated ? "Delaunay, Qhull" : "the input's own", method, frame,
+                   r->grid.nx, r->grid.ny, o->cell, r->x0, r->y0, r->grid.outside, out_rule, smooth,
+                   o->mu_default, *codes ? "; point codes " : "", codes);
+  if (n < 0) return NULL;
+  char *s = malloc((size_t)n + 1);
+  if (s)
+    snprintf(s, (size_t)n + 1, fmt, inputs, r->points_in, r->duplicates, used, r->topo.ntri,
+             r->triangulated ? "Delaunay, Qhull" : "the input's own", method, frame, r->grid.nx,
+             r->grid.ny, o->cell, r->x0, r->y0, r->grid.outside, out_rule, smooth, o->mu_default,
+             *codes ? "; point codes " : "", codes);
+  return s;
+}
