@@ -1,0 +1,49 @@
+# skog-log: inspects LCM logs (docs/skog-log.md). $(BUILD)/bin/skog-log.
+# Included by the top-level Makefile (and by tools/telemetry/build.mk,
+# whose tests read logs back with this reader; the guard makes it once).
+#
+#   $(SL_CORE_OBJ)   everything but main.c: the bounded log reader, the
+#                    type registry and decoder, the commands
+#   tests/unit/test_skog_log*.c       linked with the core and the types
+#   tests/fuzz/fuzz_skog_log.c        the core and the types, compiled by clang
+
+ifndef SKOG_LOG_MK
+SKOG_LOG_MK := 1
+
+include lcmtypes/build.mk
+
+SL_DIR      := tools/skog-log
+SL_BUILD    := $(BUILD)/tools/skog-log
+SL_CORE_SRC := $(filter-out $(SL_DIR)/main.c,$(sort $(wildcard $(SL_DIR)/*.c)))
+SL_CORE_OBJ := $(patsubst $(SL_DIR)/%.c,$(SL_BUILD)/%.o,$(SL_CORE_SRC))
+SL_HDR      := $(wildcard $(SL_DIR)/*.h) lcmtypes/skog_lcmtypes.h $(LCMTYPES_STAMP)
+SKOG_LOG    := $(BUILD)/bin/skog-log
+
+BINS += $(SKOG_LOG)
+
+$(SL_BUILD)/%.o: $(SL_DIR)/%.c $(SL_HDR)
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) -I$(SL_DIR) $(LCMTYPES_INC) $(CFLAGS_ALL) -c $< -o $@
+
+$(SKOG_LOG): $(SL_BUILD)/main.o $(SL_CORE_OBJ) $(LCMTYPES_A)
+	@mkdir -p $(@D)
+	$(CC) $(LDFLAGS_ALL) -o $@ $(SL_BUILD)/main.o $(SL_CORE_OBJ) $(LCMTYPES_A) $(LCM_LIBS) -lm
+
+# Unit tests of the reader and decoder (they encode with lcm-gen's C).
+$(BUILD)/tests/test_skog_log%: tests/unit/test_skog_log%.c tests/unit/test_util.h $(SL_CORE_OBJ) \
+                               $(LCMTYPES_A)
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) -I$(SL_DIR) $(LCMTYPES_INC) $(CFLAGS_ALL) $< -o $@ $(LDFLAGS_ALL) \
+	  $(SL_CORE_OBJ) $(LCMTYPES_A) $(LCM_LIBS) -lcmocka -lm
+
+# The fuzz target: the reader, the decoder and every command but the
+# gnuplot call, over arbitrary bytes. This rule wins over the generic one,
+# which links libskog alone.
+$(BUILD)/fuzz/fuzz_skog_log: tests/fuzz/fuzz_skog_log.c $(SL_CORE_SRC) $(SL_HDR) $(LCMTYPES_STAMP) \
+                             scripts/fuzz-run.sh
+	@mkdir -p $(@D)
+	$(CLANG) -std=c11 $(CPPFLAGS) -I$(SL_DIR) $(LCMTYPES_INC) $(FUZZ_FLAGS) -Wno-cast-function-type \
+	  -fsanitize=fuzzer $< $(SL_CORE_SRC) $(LCMTYPES_GEN_C) -o $@ $(LCM_LIBS) -lm
+	printf 'exec sh %s %s\n' $(abspath scripts/fuzz-run.sh) $(abspath $@) > $@.sh
+
+endif

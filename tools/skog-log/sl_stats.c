@@ -1,0 +1,148 @@
+/* skog-log stats: for every channel of a known type (or one channel),
+ * each numeric column's count, minimum, mean, maximum and standard
+ * deviation over the channel's messages (the columns of its layout: a
+ * column a short message lacks is not counted for it). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sl_cmd.h"
+
+/* Columns summarised per channel; the rest are counted, not summed (a
+ * hostile message may claim a million). */
+#define STATS_MAX_COLUMNS 65536
+
+typedef struct {
+  uint64_t n;
+  double min, max, mean, m2; /* Welford's running mean and sum of squares */
+} acc;
+
+typedef struct {
+  const sl_layout *layout;
+  acc *cols;
+  uint64_t ncols;
+  int field;
+  uint64_t k;
+} chan_stats;
+
+static int add_value(void *user, uint64_t column, const sl_field *f, const sl_value *v) {
+  (void)column;
+  chan_stats *cs = user;
+  int i = (int)(f - cs->layout->type->fields);
+  if (i != cs->field) {
+    cs->field = i;
+    cs->k = 0;
+  }
+  uint64_t col = sl_layout_column(cs->layout, i, cs->k++);
+  if (col >= cs->ncols || v->prim == SL_STRING) return 0;
+  double x = (v->prim == SL_FLOAT || v->prim == SL_DOUBLE) ? v->d : (double)v->i;
+  if (!isfinite(x)) return 0;
+  acc *a = &cs->cols[col];
+  if (a->n++ == 0) a->min = a->max = x;
+  if (x < a->min) a->min = x;
+  if (x > a->max) a->max = x;
+  double d = x - a->mean;
+  a->mean += d / (double)a->n;
+  a->m2 += d * (x - a->mean);
+  return 0;
+}
+
+static void cell(FILE *o, double v) {
+  char b[40];
+  sl_format_double(b, sizeof b, v);
+  fprintf(o, " %15s", b);
+}
+
+int sl_stats(sl_ctx *ctx, const uint8_t *buf, size_t len, const char *channel) {
+  sl_channels tab;
+  sl_scan_totals tot;
+  if (sl_scan(ctx, buf, len, &tab, &tot) != 0) {
+    sl_channels_free(&tab);
+    snprintf(ctx->why, sizeof ctx->why, "out of memory");
+    return 1;
+  }
+  int any = 0;
+  for (size_t i = 0; i < tab.n; i++) any |= !channel || strcmp(tab.ch[i].name, channel) == 0;
+  if (!any) {
+    snprintf(ctx->why, sizeof ctx->why, "%s: no channel %s", ctx->log_name,
+             channel ? channel : "at all");
+    sl_channels_free(&tab);
+    return 1;
+  }
+  chan_stats *cs = calloc(tab.n ? tab.n : 1, sizeof *cs);
+  sl_shape *shape = malloc(sizeof *shape);
+  int rc = !cs || !shape;
+  for (size_t i = 0; !rc && i < tab.n; i++) {
+    const sl_layout *l = tab.ch[i].layout;
+    if (!l || (channel && strcmp(tab.ch[i].name, channel) != 0)) continue;
+    cs[i].layout = l;
+    cs[i].ncols = l->ncolumns < STATS_MAX_COLUMNS ? l->ncolumns : STATS_MAX_COLUMNS;
+    cs[i].cols = calloc(cs[i].ncols ? cs[i].ncols : 1, sizeof *cs[i].cols);
+    rc = !cs[i].cols;
+  }
+
+  sl_log log;
+  sl_log_init(&log, buf, len);
+  sl_record r;
+  sl_issue is;
+  int k;
+  while (!rc && (k = sl_log_next(&log, &r, &is)) != SL_END) {
+    if (k != SL_RECORD) continue; /* the scan warned */
+    long ci = sl_channel_find(&tab, &r);
+    if (ci < 0 || !cs[ci].layout) continue;
+    const sl_type *t = tab.ch[ci].type;
+    char why[128];
+    if (sl_walk(t, r.data, r.data_len, shape, NULL, NULL, why, sizeof why) != 0 ||
+        !sl_layout_fits(cs[ci].layout, shape))
+      continue;
+    cs[ci].field = -1;
+    sl_walk(t, r.data, r.data_len, NULL, add_value, &cs[ci], why, sizeof why);
+  }
+
+  FILE *o = ctx->out;
+  for (size_t i = 0; !rc && i < tab.n; i++) {
+    const sl_channel *c = &tab.ch[i];
+    if (channel && strcmp(c->name, channel) != 0) continue;
+    if (!c->type) {
+      fprintf(o, "%s  unknown type 0x%016llx  %llu messages, not decoded\n\n", c->name,
+              (unsigned long long)c->fingerprint, (unsigned long long)c->count);
+      continue;
+    }
+    const chan_stats *s = &cs[i];
+    fprintf(o, "%s  %s  %llu messages", c->name, c->type->name, (unsigned long long)c->count);
+    if (c->bad) fprintf(o, ", %llu bad", (unsigned long long)c->bad);
+    if (c->layout && c->layout->misfit)
+      fprintf(o, ", %llu of other inner array sizes skipped", (unsigned long long)c->layout->misfit);
+    fputc('\n', o);
+    if (!s->layout) {
+      fputc('\n', o);
+      continue;
+    }
+    fprintf(o, "  %-28s %9s %15s %15s %15s %15s\n", "column", "n", "min", "mean", "max", "std");
+    char name[160];
+    for (uint64_t col = 0; col < s->ncols; col++) {
+      const acc *a = &s->cols[col];
+      int f = sl_layout_field(s->layout, col);
+      if (f < 0 || c->type->fields[f].prim == SL_STRING) continue;
+      sl_layout_name(s->layout, col, name, sizeof name);
+      fprintf(o, "  %-28s %9llu", name, (unsigned long long)a->n);
+      if (a->n) {
+        cell(o, a->min);
+        cell(o, a->mean);
+        cell(o, a->max);
+        cell(o, a->n > 1 ? sqrt(a->m2 / (double)(a->n - 1)) : 0.0);
+      }
+      fputc('\n', o);
+    }
+    if (s->layout->ncolumns > s->ncols)
+      fprintf(o, "  (%llu more columns not summarised)\n",
+              (unsigned long long)(s->layout->ncolumns - s->ncols));
+    fputc('\n', o);
+  }
+  for (size_t i = 0; cs && i < tab.n; i++) free(cs[i].cols);
+  free(cs);
+  free(shape);
+  sl_channels_free(&tab);
+  if (rc) snprintf(ctx->why, sizeof ctx->why, "out of memory");
+  return rc;
+}

@@ -1,0 +1,67 @@
+# Skog telemetry: the publishing module a simulator links, and two small
+# tools of its own (docs/telemetry.md). Included by the top-level Makefile;
+# paths are from the top.
+#
+#   $(SKOG_TELEMETRY_A)   libskog_telemetry.a (tools/telemetry/skog_telemetry.h)
+#   $(TEL_DEMO)           skog-telemetry-demo: steps 8 default tyres on a
+#                         stony grid and publishes, without skog-sim
+#   $(TEL_LISTEN)         skog-telemetry-listen: a live subscriber for tests
+#   tests/unit/test_telemetry*.c, tests/bench/bench_telemetry.c
+#
+# A part that publishes (skog-sim) compiles with $(SKOG_TELEMETRY_INC) and
+# links $(SKOG_TELEMETRY_LIBS); it includes this file first (the guard
+# makes that harmless) so that the variables exist when its rules are read.
+
+ifndef SKOG_TELEMETRY_MK
+SKOG_TELEMETRY_MK := 1
+
+include lcmtypes/build.mk
+include tools/skog-log/build.mk
+
+TEL_DIR   := tools/telemetry
+TEL_BUILD := $(BUILD)/tools/telemetry
+TEL_HDR   := $(wildcard $(TEL_DIR)/*.h) $(LCMTYPES_STAMP) $(LIB_HDR)
+
+SKOG_TELEMETRY_A    := $(TEL_BUILD)/libskog_telemetry.a
+SKOG_TELEMETRY_INC  := -I$(TEL_DIR) $(LCMTYPES_INC)
+SKOG_TELEMETRY_LIBS := $(SKOG_TELEMETRY_A) $(LCMTYPES_A) $(LCM_LIBS) -lpthread -lm
+
+TEL_DEMO   := $(BUILD)/bin/skog-telemetry-demo
+TEL_LISTEN := $(BUILD)/bin/skog-telemetry-listen
+TEL_DEMO_OBJ := $(TEL_BUILD)/demo_machine.o
+
+BINS += $(SKOG_TELEMETRY_A) $(TEL_DEMO) $(TEL_LISTEN)
+
+$(TEL_BUILD)/%.o: $(TEL_DIR)/%.c $(TEL_HDR)
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) $(SKOG_TELEMETRY_INC) $(CFLAGS_ALL) -fPIC -c $< -o $@
+
+$(SKOG_TELEMETRY_A): $(TEL_BUILD)/skog_telemetry.o $(TEL_BUILD)/log_writer.o
+	@rm -f $@
+	ar rcs $@ $^
+
+$(TEL_DEMO): $(TEL_BUILD)/telemetry_demo.o $(TEL_DEMO_OBJ) $(SKOG_TELEMETRY_A) $(LCMTYPES_A) $(LIB_A)
+	@mkdir -p $(@D)
+	$(CC) $(LDFLAGS_ALL) -o $@ $(filter %.o,$^) $(SKOG_TELEMETRY_LIBS) $(LIB_A) $(LIB_LIBS)
+
+$(TEL_LISTEN): $(TEL_BUILD)/telemetry_listen.o $(LCMTYPES_A)
+	@mkdir -p $(@D)
+	$(CC) $(LDFLAGS_ALL) -o $@ $< $(LCMTYPES_A) $(LCM_LIBS) -lm
+
+# Unit tests and the bench: the module, the demo machine, skog-log's
+# reader (to read back what was written) and libskog. These rules win over
+# the generic ones, which link libskog alone.
+TEL_TEST_DEPS := $(TEL_DEMO_OBJ) $(SKOG_TELEMETRY_A) $(SL_CORE_OBJ) $(LCMTYPES_A) $(LIB_A)
+TEL_TEST_LIBS := $(TEL_DEMO_OBJ) $(SL_CORE_OBJ) $(SKOG_TELEMETRY_LIBS) $(LIB_A) $(LIB_LIBS) -lpthread
+
+$(BUILD)/tests/test_telemetry%: tests/unit/test_telemetry%.c tests/unit/test_util.h $(TEL_TEST_DEPS)
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) -Ilib/src -I$(SL_DIR) $(SKOG_TELEMETRY_INC) $(CFLAGS_ALL) $< -o $@ \
+	  $(LDFLAGS_ALL) $(TEL_TEST_LIBS) -lcmocka
+
+$(BUILD)/bench/bench_telemetry: tests/bench/bench_telemetry.c $(TEL_TEST_DEPS)
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) -I$(SL_DIR) $(SKOG_TELEMETRY_INC) $(CFLAGS_ALL) $< -o $@ \
+	  $(LDFLAGS_ALL) $(TEL_TEST_LIBS)
+
+endif
