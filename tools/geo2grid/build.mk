@@ -72,7 +72,5 @@ BINS        += $(G2G_BIN) $(G2G_TEST) $(G2G_SYNTH) $(G2G_TRACK_GRIDS) $(G2G_BENC
 TEST_PROGS  += $(G2G_TEST)
 BENCH_PROGS += $(G2G_BENCH)
 
-# The fuzz targets (tests/fuzz/fuzz_geo2grid_*.c, built by the top-level
-# rule) include the readers' sources: rebuild them when those change.
-G2G_FUZZ := $(patsubst tests/fuzz/%.c,$(BUILD)/fuzz/%,$(wildcard tests/fuzz/fuzz_geo2grid_*.c))
-$(G2G_FUZZ): $(wildcard $(G2G_DIR)/*.c) $(G2G_HDR)
+# The fuzz targets (tests/fuzz/fuzz_geo2grid_*.c) include the readers'
+# sources; the top-level rule's -MMD rebuilds them when those change.
