@@ -11,23 +11,8 @@ b=${BUILD:-$top/build}
 fit=$b/bin/skog-fit
 rig=$b/bin/skog-rig
 m=$top/tyres/measured
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
-
-expect() {
-  want=$1
-  shift
-  set +e
-  "$@" >"$tmp/out" 2>"$tmp/err"
-  got=$?
-  set -e
-  [ "$got" -eq "$want" ] || { cat "$tmp/out" "$tmp/err"; fail "exit $got, expected $want: $*"; }
-  if [ "$want" -ne 0 ]; then
-    [ "$(wc -l <"$tmp/err")" -eq 1 ] || { cat "$tmp/err"; fail "stderr is not one line: $*"; }
-    grep -q '^skog-fit: ' "$tmp/err" || fail "message does not start with 'skog-fit: ': $(cat "$tmp/err")"
-  fi
-}
+cli_tool=skog-fit
+. "$top/tests/sh/cli_lib.sh"
 # $1: table text, $2: the message skog-fit must give (after "skog-fit: ")
 bad_table() {
   printf "$1" >"$tmp/t.csv"

@@ -11,25 +11,8 @@ top=$(cd "$(dirname "$0")/../.." && pwd)
 b=${BUILD:-$top/build}
 sl=$b/bin/skog-log
 demo=$b/bin/skog-telemetry-demo
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
-
-# $1: expected exit code; the rest: the command. A failure's stderr is one
-# line starting with "skog-log: ".
-expect() {
-  want=$1
-  shift
-  set +e
-  "$@" >"$tmp/out" 2>"$tmp/err"
-  got=$?
-  set -e
-  [ "$got" -eq "$want" ] || { cat "$tmp/err"; fail "exit $got, expected $want: $*"; }
-  if [ "$want" -ne 0 ]; then
-    [ "$(wc -l <"$tmp/err")" -eq 1 ] || { cat "$tmp/err"; fail "stderr is not one line: $*"; }
-    grep -q '^skog-log: ' "$tmp/err" || fail "message does not start with 'skog-log: ': $(cat "$tmp/err")"
-  fi
-}
+cli_tool=skog-log
+. "$top/tests/sh/cli_lib.sh"
 # The count column of channel $2 in info output $1.
 count() { awk -v c="$2" '$1 == c { print $4 }' "$1"; }
 field() { awk -v c="$2" -v f="$3" '$1 == c { print $f }' "$1"; }

@@ -10,24 +10,8 @@ top=$(cd "$(dirname "$0")/../.." && pwd)
 b=${BUILD:-$top/build}
 rig=$b/bin/skog-rig
 tyre=$top/tyres/forestry_600_55_26.5_100kPa.tir
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
-
-# $1: expected exit code; the rest: the command. Stderr must be one line.
-expect() {
-  want=$1
-  shift
-  set +e
-  "$@" >"$tmp/out" 2>"$tmp/err"
-  got=$?
-  set -e
-  [ "$got" -eq "$want" ] || { cat "$tmp/err"; fail "exit $got, expected $want: $*"; }
-  if [ "$want" -ne 0 ]; then
-    [ "$(wc -l <"$tmp/err")" -eq 1 ] || { cat "$tmp/err"; fail "stderr is not one line: $*"; }
-    grep -q '^skog-rig: ' "$tmp/err" || fail "message does not start with 'skog-rig: ': $(cat "$tmp/err")"
-  fi
-}
+cli_tool=skog-rig
+. "$top/tests/sh/cli_lib.sh"
 is_png() { [ "$(head -c 4 "$1" | od -An -c | tr -d ' ')" = '211PNG' ] || fail "$1 is not a PNG"; }
 # The header row and the units row of a CSV (its first two lines that are
 # not comments).

@@ -8,24 +8,8 @@ top=$(cd "$(dirname "$0")/../.." && pwd)
 b=${BUILD:-$top/build}
 sim=$b/bin/skog-sim
 mk=$b/bin/skog-track
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
-
-# $1: expected exit code; the rest: the command. Stderr must be one line.
-expect() {
-  want=$1
-  shift
-  set +e
-  "$@" >"$tmp/out" 2>"$tmp/err"
-  got=$?
-  set -e
-  [ "$got" -eq "$want" ] || { cat "$tmp/err"; fail "exit $got, expected $want: $*"; }
-  if [ "$want" -ne 0 ]; then
-    [ "$(wc -l <"$tmp/err")" -eq 1 ] || { cat "$tmp/err"; fail "stderr is not one line: $*"; }
-    grep -q '^skog-sim: ' "$tmp/err" || fail "message does not start with 'skog-sim: ': $(cat "$tmp/err")"
-  fi
-}
+cli_tool=skog-sim
+. "$top/tests/sh/cli_lib.sh"
 
 expect 0 "$sim" --help
 grep -q -- '--machine FILE --track GRID' "$tmp/out" || fail "--help shows no usage"
