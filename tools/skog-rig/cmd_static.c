@@ -109,39 +109,23 @@ static int plot_static(FILE *g, const rig_common *c, rig_press *press, const sta
 int rig_cmd_static(int argc, char **argv) {
   rig_common c = {0};
   c.ground = (rig_ground){RIG_GROUND_FLAT, RIG_GROUND_DEFAULT_HEIGHT, 0, 0.8};
-  const char *loads_s = NULL, *defl_s = NULL, *measured_path = NULL;
-  double noise = 0, seed = 1;
+  rig_sweep sw = RIG_SWEEP_INIT;
   for (int i = 1; i < argc; i++) {
-    const char *a = argv[i], *v;
+    const char *a = argv[i];
     int r = rig_common_option(&c, argc, argv, &i, 1);
+    if (!r) r = rig_sweep_option(&sw, argc, argv, &i);
     if (r < 0) return -r;
     if (r) continue;
     if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) return fputs(usage, stdout), RIG_EXIT_OK;
-    if (strcmp(a, "--loads") == 0 || strcmp(a, "--deflections") == 0 || strcmp(a, "--measured") == 0) {
-      if (!(v = rig_option_value(argc, argv, &i))) return RIG_EXIT_USAGE;
-      *(a[2] == 'l' ? &loads_s : a[2] == 'd' ? &defl_s : &measured_path) = v;
-    } else if (strcmp(a, "--noise") == 0 || strcmp(a, "--seed") == 0) {
-      if (!(v = rig_option_value(argc, argv, &i)) || rig_parse_double(a, v, a[2] == 'n' ? &noise : &seed))
-        return RIG_EXIT_USAGE;
-    } else {
-      return rig_error(RIG_EXIT_USAGE, "static: unknown option '%.40s' (see skog-rig static --help)", a);
-    }
+    return rig_error(RIG_EXIT_USAGE, "static: unknown option '%.40s' (see skog-rig static --help)", a);
   }
-  if (loads_s && defl_s) return rig_error(RIG_EXIT_USAGE, "static: give --loads or --deflections, not both");
-  if (!(noise >= 0 && noise <= 0.5)) return rig_error(RIG_EXIT_USAGE, "--noise: %g is out of range: must be in [0, 0.5]", noise);
-  if (noise > 0 && !defl_s) return rig_error(RIG_EXIT_USAGE, "--noise needs --deflections (noise on measured forces)");
-  if (!(seed >= 0 && seed == floor(seed) && seed < 9e15)) return rig_error(RIG_EXIT_USAGE, "--seed: must be a whole number >= 0");
-  int loads_mode = defl_s == NULL;
-  double *vals = NULL;
-  size_t n = 0;
-  int rc = rig_parse_list(loads_mode ? "--loads" : "--deflections", loads_mode ? (loads_s ? loads_s : "5000:60000:5000") : defl_s, &vals, &n);
+  int loads_mode;
+  double *vals;
+  size_t n;
+  int rc = rig_sweep_finish(&sw, "static", 1, 1, &loads_mode, &vals, &n);
   if (rc) return rc;
-  for (size_t k = 0; k < n; k++)
-    if (loads_mode ? !(vals[k] > 0 && vals[k] <= 1e7) : !(vals[k] >= 0 && vals[k] <= 1)) {
-      free(vals);
-      return rig_error(RIG_EXIT_USAGE, loads_mode ? "--loads: %g N is out of range: must be in (0, 1e7] N"
-                                                  : "--deflections: %g m is out of range: must be in [0, 1] m", vals[k]);
-    }
+  const char *measured_path = sw.measured;
+  const double noise = sw.noise, seed = sw.seed;
   if ((rc = rig_common_finish(&c, "skog-rig-static.csv")) != 0) return free(vals), rc;
 
   skog_error err = {0, ""};

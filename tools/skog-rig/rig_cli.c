@@ -86,6 +86,50 @@ int rig_parse_list(const char *opt, const char *s, double **vals, size_t *n) {
   return 0;
 }
 
+int rig_sweep_option(rig_sweep *s, int argc, char **argv, int *i) {
+  const char *a = argv[*i], *v;
+  if (strcmp(a, "--loads") == 0 || strcmp(a, "--deflections") == 0 || strcmp(a, "--measured") == 0) {
+    if (!(v = rig_option_value(argc, argv, i))) return -RIG_EXIT_USAGE;
+    *(a[2] == 'l' ? &s->loads : a[2] == 'd' ? &s->deflections : &s->measured) = v;
+    return 1;
+  }
+  if (strcmp(a, "--noise") == 0 || strcmp(a, "--seed") == 0) {
+    if (!(v = rig_option_value(argc, argv, i)) || rig_parse_double(a, v, a[2] == 'n' ? &s->noise : &s->seed))
+      return -RIG_EXIT_USAGE;
+    return 1;
+  }
+  return 0;
+}
+
+int rig_sweep_finish(const rig_sweep *s, const char *cmd, int noise_needs_deflections,
+                     int deflection_zero_ok, int *loads_mode, double **vals, size_t *n) {
+  *vals = NULL, *n = 0;
+  if (s->loads && s->deflections)
+    return rig_error(RIG_EXIT_USAGE, "%s: give --loads or --deflections, not both", cmd);
+  if (!(s->noise >= 0 && s->noise <= 0.5))
+    return rig_error(RIG_EXIT_USAGE, "--noise: %g is out of range: must be in [0, 0.5]", s->noise);
+  if (noise_needs_deflections && s->noise > 0 && !s->deflections)
+    return rig_error(RIG_EXIT_USAGE, "--noise needs --deflections (noise on measured forces)");
+  if (!(s->seed >= 0 && s->seed == floor(s->seed) && s->seed < 9e15))
+    return rig_error(RIG_EXIT_USAGE, "--seed: must be a whole number >= 0");
+  *loads_mode = s->deflections == NULL;
+  int rc = rig_parse_list(*loads_mode ? "--loads" : "--deflections",
+                          *loads_mode ? (s->loads ? s->loads : "5000:60000:5000") : s->deflections, vals, n);
+  if (rc) return rc;
+  for (size_t k = 0; k < *n; k++) {
+    double x = (*vals)[k];
+    int ok = *loads_mode ? x > 0 && x <= 1e7 : (deflection_zero_ok ? x >= 0 : x > 0) && x <= 1;
+    if (!ok) {
+      free(*vals);
+      *vals = NULL, *n = 0;
+      if (*loads_mode) return rig_error(RIG_EXIT_USAGE, "--loads: %g N is out of range: must be in (0, 1e7] N", x);
+      return rig_error(RIG_EXIT_USAGE, "--deflections: %g m is out of range: must be in %s0, 1] m", x,
+                       deflection_zero_ok ? "[" : "(");
+    }
+  }
+  return 0;
+}
+
 int rig_common_option(rig_common *c, int argc, char **argv, int *i, int ground_ok) {
   const char *a = argv[*i], *val;
   double x;

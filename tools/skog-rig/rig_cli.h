@@ -47,6 +47,25 @@ int rig_parse_double(const char *opt, const char *s, double *v);
 /* "a,b,c" or "from:to:step" (both ends in); sorted, at most 100000. */
 int rig_parse_list(const char *opt, const char *s, double **vals, size_t *n);
 
+/* The sweep options of static and area: --loads or --deflections (one
+ * list), --measured TABLE, --noise REL and --seed N. */
+typedef struct {
+  const char *loads, *deflections, *measured;
+  double noise, seed;
+} rig_sweep;
+#define RIG_SWEEP_INIT {NULL, NULL, NULL, 0, 1}
+
+/* Tries argv[*i] as a sweep option (consuming its value): 1 taken, 0 not
+ * one of them, or -RIG_EXIT_USAGE after printing the error. */
+int rig_sweep_option(rig_sweep *s, int argc, char **argv, int *i);
+/* After the options: checks them (cmd names the command in messages;
+ * noise_needs_deflections: noise is put on measured forces, so only a
+ * deflection sweep takes it; deflection_zero_ok: a deflection of 0 is
+ * allowed) and parses the list, loads by default (5 to 60 kN). Sets
+ * *loads_mode and the values (the caller frees them). 0, or an exit code. */
+int rig_sweep_finish(const rig_sweep *s, const char *cmd, int noise_needs_deflections,
+                     int deflection_zero_ok, int *loads_mode, double **vals, size_t *n);
+
 /* The outputs of one run. */
 typedef struct {
   outfile csv;
