@@ -27,6 +27,12 @@ for p in $PACKAGES; do
 done
 [ -z "$missing" ] && exit 0
 
+# One installer at a time: two builds on one machine may both find
+# packages missing.
+if command -v flock >/dev/null 2>&1 && [ -z "${SKOG_DEPS_LOCKED:-}" ]; then
+  SKOG_DEPS_LOCKED=1 exec flock /tmp/skog-deps.lock sh "$0" "$@"
+fi
+
 echo "deps: installing$missing" >&2
 SUDO=""
 if [ "$(id -u)" != 0 ]; then
