@@ -80,7 +80,7 @@ void sk_grid_derive(sk_grid *g, int derive_slopes) {
   }
   g->zmin = lo;
   g->zmax = hi;
-  /* The row-block maxima of the height bounds (tyre_contact.c). */
+  /* The row-block maxima of the height bounds (tyre_search_grid.c). */
   for (size_t j = 0; j < ny; j++)
     for (size_t b = 0; b < g->nbx; b++) {
       size_t k0 = j * nx + b * SK_GRID_BLOCK, k1 = k0 + SK_GRID_BLOCK;

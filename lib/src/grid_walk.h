@@ -1,5 +1,5 @@
 /* Private: walking the grid cells that a ray's horizontal projection
- * crosses, one axis at a time (raycast_grid.c and tyre_contact.c). */
+ * crosses, one axis at a time (raycast_grid.c and tyre_search_grid.c). */
 #ifndef SK_GRID_WALK_H
 #define SK_GRID_WALK_H
 

@@ -294,7 +294,7 @@ static int step(skog_tyre *t, const skog_terrain *terrain, const skog_wheel_stat
   memcpy(saved_q, t->state_q, (size_t)t->nd * sizeof *saved_q);
 
   int flags = 0;
-  int rc = sk_ring_deflect(t, terrain, &f, &flags);
+  int rc = sk_tyre_search(t, terrain, &f, &flags);
   if (rc == SKOG_OK) {
     sk_ring_radial_forces(t, &f);
     sk_ring_friction(t, &f, dt);

@@ -1,6 +1,7 @@
 /* Private: the tyre object shared by tyre.c (create, step, accessors),
- * tyre_ring.c (element geometry and deflection), tyre_contact.c (the
- * fast ray-ground search on grids), tyre_force.c (radial forces), tyre_slip.c
+ * tyre_geometry.c (frame and element directions), tyre_search.c (the
+ * deflection search), tyre_search_grid.c (the fast ray-ground search on
+ * grids), tyre_force.c (radial forces), tyre_slip.c
  * (slip, relaxation, friction) and tyre_area.c (contact areas).
  * docs/model.md describes the model these files implement. */
 #ifndef SK_TYRE_INTERNAL_H
@@ -55,7 +56,7 @@ typedef struct {
 } sk_disc_result;
 
 /* How elements are searched: the fast path culls and uses the grid search
- * of tyre_contact.c; the reference path raycasts every element from its
+ * of tyre_search_grid.c; the reference path raycasts every element from its
  * disc centre with skog_terrain_raycast. Both must give the same forces
  * (test_tyre_fastpath.c). */
 enum { SK_TYRE_PATH_FAST = 0, SK_TYRE_PATH_REFERENCE = 1 };
@@ -85,7 +86,7 @@ struct skog_tyre {
   int searched;              /* elements whose ray was searched in the last step */
 };
 
-/* --- tyre_ring.c -------------------------------------------------------- */
+/* --- tyre_geometry.c ----------------------------------------------------- */
 
 /* The frame of §1 from a wheel state whose fields are finite. Returns 0 if
  * the axis is (numerically) zero. */
@@ -95,16 +96,18 @@ int sk_wheel_frame_init(sk_wheel_frame *f, const skog_wheel_state *w);
 void sk_element_dir(const skog_tyre *t, const sk_wheel_frame *f, int i, double u[3]);
 void sk_disc_centre(const skog_tyre *t, const sk_wheel_frame *f, int j, double c[3]);
 
+/* --- tyre_search.c ------------------------------------------------------ */
+
 /* Finds every element's deflection (§3) and fills t->defl, t->contact_of,
  * t->contact (by disc; within a disc outward from straight down, element
  * 0, -1 (= N-1), 1, ... in the same order on both paths), t->ncontact and
  * the first/count of t->dres. Sets SKOG_TYRE_OUTSIDE in *flags when the tyre samples the
  * ground off the grid. Returns SKOG_OK or a negative code from a callback
  * terrain. */
-int sk_ring_deflect(skog_tyre *t, const skog_terrain *terrain, const sk_wheel_frame *f,
+int sk_tyre_search(skog_tyre *t, const skog_terrain *terrain, const sk_wheel_frame *f,
                     int *flags);
 
-/* --- tyre_contact.c ------------------------------------------------------- */
+/* --- tyre_search_grid.c ------------------------------------------------------- */
 
 /* The first crossing of origin + s dir (dir unit), 0 <= s <= max_s, with a
  * grid terrain's ground (no obstacles): 1 with *s_hit and the ground sample

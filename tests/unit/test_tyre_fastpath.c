@@ -142,7 +142,7 @@ static void fast_path_equals_reference(void **state) {
   skog_terrain_free(callback);
 }
 
-/* What a node adds to the bound (tyre_contact.c): its height, plus its
+/* What a node adds to the bound (tyre_search_grid.c): its height, plus its
  * slopes' shares of the Bezier control points for bicubic. */
 static double node_top(const skog_grid_desc *d, size_t k, int bicubic) {
   if (!bicubic) return d->z[k];
