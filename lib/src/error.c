@@ -17,6 +17,7 @@ const char *skog_strerror(int code) {
     case SKOG_EKEY: return "unknown or missing key";
     case SKOG_EUNSUPPORTED: return "not supported";
     case SKOG_ECALLBACK: return "callback failed";
+    case SKOG_ENOCONV: return "did not converge";
     default: return "unknown error code";
   }
 }

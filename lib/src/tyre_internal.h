@@ -123,6 +123,49 @@ int sk_grid_first_crossing(const skog_terrain *terrain, const double origin[3],
 double sk_height_bound(const skog_terrain *terrain, const double centre[2], const double h[2],
                        const double g[2], double hs, double hl);
 
+/* --- tyre_ring.c --------------------------------------------------------- */
+
+/* A soil in series with an element (model.md §16), at the element's ground
+ * point: sigma(Z) at the total sinkage Z below the undisturbed surface is 0
+ * for Z <= z_p, k_u (Z - z_p) up to z_max (unloading and reloading), and
+ * Bekker's K Z^n beyond (virgin loading); z_p = z_max - p_max / k_u. */
+typedef struct {
+  double K;     /* Bekker modulus k_c/b + k_phi, Pa/m^n */
+  double n;     /* Bekker exponent */
+  double k_u;   /* unloading and reloading stiffness, Pa/m */
+  double z_p;   /* plastic sinkage so far, m */
+  double z_max; /* largest total sinkage so far, m */
+  double p_max; /* pressure at z_max, Pa */
+  double depth; /* D: the total sinkage cannot exceed it (the firm base), m */
+  double area;  /* A_e, m^2 */
+} sk_soil_law;
+
+/* sigma(Z) in Pa, and its slope in *dsigma. */
+double sk_soil_pressure(const sk_soil_law *s, double Z, double *dsigma);
+
+/* One disc's ring problem of §4: minimise E(d) subject to the ground. */
+typedef struct {
+  int n;                          /* elements */
+  double k1, k2, k;               /* per element, after the rescaling */
+  const double *g;                /* n: the ground's bound g_i on d_i; -INFINITY: none */
+  const sk_soil_law *const *soil; /* NULL, or n entries (NULL: rigid ground) */
+  double tol;                     /* KKT tolerance, N per element */
+  int max_passes, max_newton;     /* the solver's budget */
+} sk_ring_problem;
+
+typedef struct {
+  int active_set_passes; /* passes of the active-set update */
+  int newton_steps;      /* Newton steps over all passes */
+} sk_ring_stats;
+
+/* Solves pb: d (n, in: warm start; out: the deflections), p (n, out: the
+ * ground's force on each element, >= 0), pinned (n, in: warm start; out:
+ * the elements held at their bound), work (scratch of 8 n). stats may be
+ * NULL; its counts are added to. SKOG_OK, or SKOG_ENOCONV when the budget
+ * runs out (d and p are then not to be used). */
+int sk_ring_solve(const sk_ring_problem *pb, double *d, double *p, unsigned char *pinned,
+                  double *work, sk_ring_stats *stats);
+
 /* --- tyre_force.c ------------------------------------------------------- */
 
 /* Radial forces of every contact (2)-(4), clamped, with the radial damper,

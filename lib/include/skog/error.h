@@ -22,7 +22,8 @@ enum {
   SKOG_ERANGE = -6,       /* a value is out of its allowed range */
   SKOG_EKEY = -7,         /* unknown or missing key */
   SKOG_EUNSUPPORTED = -8, /* valid request that this build or object does not serve */
-  SKOG_ECALLBACK = -9     /* a user callback reported failure */
+  SKOG_ECALLBACK = -9,    /* a user callback reported failure */
+  SKOG_ENOCONV = -10      /* an iterative solve (the tyre's ring) did not converge */
 };
 
 /* Filled by fallible calls when the caller passes one (it may be NULL).

@@ -1,0 +1,262 @@
+/* The radial–interradial ring of one disc (model.md §4, revised): the
+ * deflections d_i that minimise
+ *
+ *   E(d) = sum_i [k1 d_i^2/2 + k2 |d_i|^3/3] + (k/2) sum_i (d_{i+1} - d_i)^2
+ *          + sum_i Phi_i(g_i - d_i)
+ *
+ * subject to d_i >= lb_i, where the ground under element i is rigid
+ * (Phi = 0, lb = g_i), a soil in series (§16: Phi' = A sigma(Z) at the
+ * sinkage Z = g_i - d_i, lb = g_i - D), or absent (no constraint).
+ *
+ * The method is a primal-dual active set: the elements pinned at their
+ * bound are held there, the others are solved by Newton's method (each
+ * step one tridiagonal solve, the ring cut at a pinned element, or
+ * Sherman–Morrison when none is), and the set is updated from the signs of
+ * the pinned elements' ground forces and the free ones' violations. The
+ * ring's matrix is an M-matrix, so the set settles in a few passes; the
+ * previous step's set is the warm start. */
+#include <float.h>
+#include <math.h>
+#include <string.h>
+
+#include "tyre_internal.h"
+
+double sk_soil_pressure(const sk_soil_law *s, double Z, double *dsigma) {
+  if (!(Z > s->z_p)) {
+    *dsigma = 0;
+    return 0;
+  }
+  if (Z < s->z_max) {
+    *dsigma = s->k_u;
+    return s->k_u * (Z - s->z_p);
+  }
+  /* Virgin loading. At Z -> 0 with n < 1 the slope is unbounded; Newton
+   * then takes the slope of the chord from the origin, which the energy
+   * line search keeps safe. */
+  double sigma = s->K * pow(Z, s->n);
+  double slope = s->n * sigma / Z;
+  *dsigma = isfinite(slope) ? slope : s->K;
+  return sigma;
+}
+
+/* A * integral of sigma from 0 to Z: the soil's share of the energy. */
+static double soil_energy(const sk_soil_law *s, double Z) {
+  if (!(Z > s->z_p)) return 0;
+  const double np1 = s->n + 1;
+  if (Z < s->z_max) return s->area * 0.5 * s->k_u * (Z - s->z_p) * (Z - s->z_p);
+  double reload = 0.5 * s->k_u * (s->z_max - s->z_p) * (s->z_max - s->z_p);
+  return s->area * (reload + s->K * (pow(Z, np1) - pow(s->z_max, np1)) / np1);
+}
+
+static inline double spring(double k1, double k2, double d) { return k1 * d + k2 * d * fabs(d); }
+
+/* The element's residual: the ring's force on its tip less the ground's
+ * (soil) push; zero at equilibrium for a free element. */
+static inline double residual(const sk_ring_problem *pb, const double *d, int i) {
+  const int n = pb->n;
+  const int im = i == 0 ? n - 1 : i - 1, ip = i == n - 1 ? 0 : i + 1;
+  double r = spring(pb->k1, pb->k2, d[i]) + pb->k * (2 * d[i] - d[im] - d[ip]);
+  if (pb->soil && pb->soil[i]) {
+    double ds;
+    r -= pb->soil[i]->area * sk_soil_pressure(pb->soil[i], pb->g[i] - d[i], &ds);
+  }
+  return r;
+}
+
+static double energy(const sk_ring_problem *pb, const double *d) {
+  const int n = pb->n;
+  double e = 0;
+  for (int i = 0; i < n; i++) {
+    const int ip = i == n - 1 ? 0 : i + 1;
+    double a = fabs(d[i]), diff = d[ip] - d[i];
+    e += 0.5 * pb->k1 * a * a + pb->k2 * a * a * a / 3.0 + 0.5 * pb->k * diff * diff;
+    if (pb->soil && pb->soil[i]) e += soil_energy(pb->soil[i], pb->g[i] - d[i]);
+  }
+  return e;
+}
+
+/* Solves the tridiagonal system with diagonal b, off-diagonals -k between
+ * ring neighbours, right side r, in place into r; rows with pinned[i] are
+ * the identity with zero right side. w is scratch of 3n. */
+static void ring_linear_solve(int n, double k, const double *b, const unsigned char *pinned,
+                              double *r, double *w) {
+  int cut = -1;
+  for (int i = 0; i < n && cut < 0; i++)
+    if (pinned[i]) cut = i;
+  double *cp = w, *dp = w + n;
+  if (cut >= 0) {
+    /* A chain starting after the pinned element `cut`: the Thomas
+     * algorithm; a pinned row inside the chain cuts it again. */
+    r[cut] = 0;
+    double prev_c = 0, prev_d = 0;
+    int prev_pinned = 1;
+    for (int m = 1; m < n; m++) {
+      int i = (cut + m) % n;
+      if (pinned[i]) {
+        r[i] = 0;
+        cp[i] = 0, dp[i] = 0, prev_c = 0, prev_d = 0, prev_pinned = 1;
+        continue;
+      }
+      /* row: -k x_{i-1} + b_i x_i - k x_{i+1} = r_i, x_{i-1} = prev_d - prev_c x_i */
+      double a = prev_pinned ? 0 : -k;
+      double denom = b[i] - a * prev_c;
+      int ip = (i + 1) % n;
+      double c = pinned[ip] ? 0 : -k / denom;
+      double dd = (r[i] - a * prev_d) / denom;
+      cp[i] = c, dp[i] = dd;
+      prev_c = c, prev_d = dd, prev_pinned = 0;
+    }
+    /* Back substitution towards the cut. */
+    double next = 0;
+    for (int m = n - 1; m >= 1; m--) {
+      int i = (cut + m) % n;
+      if (pinned[i]) {
+        next = 0;
+        continue;
+      }
+      r[i] = dp[i] - cp[i] * next;
+      next = r[i];
+    }
+    return;
+  }
+  /* No pinned element: a cyclic system, A = T + u v^T with T tridiagonal
+   * (Sherman–Morrison, as in Numerical Recipes' cyclic). */
+  if (n == 1) {
+    r[0] /= b[0]; /* the ring of one: its neighbour terms cancel */
+    return;
+  }
+  double *z = w + 2 * n;
+  const double alpha = -k, beta = -k; /* A[n-1][0], A[0][n-1] */
+  const double gamma = -b[0];
+  double bb0 = b[0] - gamma, bbn = b[n - 1] - alpha * beta / gamma;
+  /* T x = r and T z = u, u = (gamma, 0, ..., alpha). */
+  for (int pass = 0; pass < 2; pass++) {
+    double *x = pass == 0 ? r : z;
+    if (pass == 1) {
+      for (int i = 0; i < n; i++) z[i] = 0;
+      z[0] = gamma, z[n - 1] = alpha;
+    }
+    double denom = bb0;
+    cp[0] = 0;
+    x[0] /= denom;
+    for (int i = 1; i < n; i++) {
+      double bi = i == n - 1 ? bbn : b[i];
+      cp[i] = -k / denom;
+      denom = bi - (-k) * cp[i];
+      x[i] = (x[i] - (-k) * x[i - 1]) / denom;
+    }
+    for (int i = n - 2; i >= 0; i--) x[i] -= cp[i + 1] * x[i + 1];
+  }
+  double fact = (r[0] + beta * r[n - 1] / gamma) / (1.0 + z[0] + beta * z[n - 1] / gamma);
+  for (int i = 0; i < n; i++) r[i] -= fact * z[i];
+}
+
+/* Newton's method on the free elements with the pinned ones held: returns
+ * the iterations used, or -1 if the budget ran out. */
+static int newton(const sk_ring_problem *pb, double *d, const unsigned char *pinned,
+                  double *work, int budget, double tol) {
+  const int n = pb->n;
+  double *rhs = work, *diag = work + n, *trial = work + 2 * n, *scratch = work + 3 * n;
+  for (int it = 0; it <= budget; it++) {
+    double worst = 0;
+    for (int i = 0; i < n; i++) {
+      if (pinned[i]) {
+        rhs[i] = 0;
+        continue;
+      }
+      double r = residual(pb, d, i);
+      rhs[i] = -r;
+      if (fabs(r) > worst) worst = fabs(r);
+    }
+    if (worst <= tol) return it;
+    if (it == budget) break;
+    for (int i = 0; i < n; i++) {
+      double slope = pb->k1 + 2 * pb->k2 * fabs(d[i]) + 2 * pb->k;
+      if (pb->soil && pb->soil[i]) {
+        double ds;
+        sk_soil_pressure(pb->soil[i], pb->g[i] - d[i], &ds);
+        slope += pb->soil[i]->area * ds;
+      }
+      diag[i] = slope;
+    }
+    ring_linear_solve(n, pb->k, diag, pinned, rhs, scratch);
+    /* Without a cubic or soil term the energy is quadratic and the step
+     * exact; otherwise backtrack until the energy falls. */
+    int exact = pb->k2 == 0 && !pb->soil;
+    double e0 = exact ? 0 : energy(pb, d), t = 1;
+    /* Near the answer the energy's fall is below its rounding: allow that. */
+    double slack = 64 * DBL_EPSILON * (fabs(e0) + 1e-300) * n;
+    for (int ls = 0; ls < 40; ls++) {
+      for (int i = 0; i < n; i++) trial[i] = d[i] + t * rhs[i];
+      if (exact || energy(pb, trial) <= e0 + slack) break;
+      t *= 0.5;
+    }
+    memcpy(d, trial, (size_t)n * sizeof *d);
+  }
+  return -1;
+}
+
+int sk_ring_solve(const sk_ring_problem *pb, double *d, double *p, unsigned char *pinned,
+                  double *work, sk_ring_stats *st) {
+  const int n = pb->n;
+  const double tol = pb->tol;
+  /* The bound of each element, -INFINITY for none. */
+  double *lb = work;
+  double *nwork = work + n;
+  int constrained = 0;
+  for (int i = 0; i < n; i++) {
+    double g = pb->g[i];
+    if (!(g > -INFINITY)) {
+      lb[i] = -INFINITY;
+    } else if (pb->soil && pb->soil[i]) {
+      lb[i] = g - pb->soil[i]->depth;
+      constrained = 1;
+    } else {
+      lb[i] = g;
+      constrained = 1;
+    }
+    if (!(lb[i] > -INFINITY)) pinned[i] = 0;
+    if (pinned[i]) d[i] = lb[i];
+  }
+  if (!constrained) {
+    /* Nothing touches: the ring is at rest. */
+    for (int i = 0; i < n; i++) d[i] = p[i] = pinned[i] = 0;
+    if (st) st->active_set_passes = 0;
+    return SKOG_OK;
+  }
+  /* A warm start may leave free elements below their bounds; the first
+   * pass pins them. Deflection tolerance: a force tol over the stiffest
+   * element's slope. */
+  const double dtol = tol / (pb->k1 + 4 * pb->k + 1e-300);
+  int passes = 0;
+  for (; passes < pb->max_passes; passes++) {
+    int used = newton(pb, d, pinned, nwork, pb->max_newton, tol);
+    if (st) st->newton_steps += used < 0 ? pb->max_newton : used;
+    if (used < 0) return SKOG_ENOCONV;
+    int changed = 0;
+    for (int i = 0; i < n; i++) {
+      if (pinned[i]) {
+        /* The ground force must push: release a pull. */
+        if (residual(pb, d, i) < -tol) pinned[i] = 0, changed = 1;
+      } else if (d[i] < lb[i] - dtol) {
+        pinned[i] = 1, d[i] = lb[i], changed = 1;
+      }
+    }
+    if (!changed) break;
+  }
+  if (st) st->active_set_passes = passes + 1;
+  if (passes == pb->max_passes) return SKOG_ENOCONV;
+  for (int i = 0; i < n; i++) {
+    double r = residual(pb, d, i);
+    double ground = 0;
+    if (pb->soil && pb->soil[i]) {
+      double ds;
+      ground = pb->soil[i]->area * sk_soil_pressure(pb->soil[i], pb->g[i] - d[i], &ds);
+    }
+    /* p_i: what the ground pushes with, the soil's and the bound's. */
+    double total = ground + (pinned[i] ? r : 0);
+    p[i] = total > 0 ? total : 0;
+    if (!isfinite(d[i]) || !isfinite(p[i])) return SKOG_ENOCONV;
+  }
+  return SKOG_OK;
+}
