@@ -68,7 +68,7 @@ RESULTS     := $(BUILD)/test-results
 
 # Before the rules that list TEST_PROGS, BENCH_PROGS and BINS: the parts'
 # additions must be in those lists when the prerequisites are read.
--include $(sort $(wildcard tools/*/build.mk plugins/*/build.mk))
+-include python/build.mk $(sort $(wildcard tools/*/build.mk plugins/*/build.mk))
 
 all: lib $(TEST_PROGS) $(BENCH_PROGS) bins
 lib: $(LIB_A) $(BUILD)/lib/$(SONAME) $(BUILD)/lib/libskog.so
@@ -78,6 +78,7 @@ bins: $(BINS)
 
 deps:
 	@sh scripts/deps.sh
+	@$(MAKE) --no-print-directory $(PYENV_STAMP)
 
 # --- the library -----------------------------------------------------------
 
@@ -119,6 +120,7 @@ check:
 	@$(MAKE) --no-print-directory unit
 	@$(MAKE) --no-print-directory BUILD=$(BUILD)/san SAN=1 RESULTS=$(abspath $(RESULTS)) san-unit
 	@$(MAKE) --no-print-directory sh-tests
+	@$(MAKE) --no-print-directory RESULTS=$(abspath $(RESULTS)) python-tests
 	@$(MAKE) --no-print-directory fuzz-smoke
 	@sh scripts/summary.sh $(RESULTS)
 
