@@ -78,7 +78,7 @@ bins: $(BINS)
 
 deps:
 	@sh scripts/deps.sh
-	@$(MAKE) --no-print-directory $(PYENV_STAMP)
+	@sh python/pyenv.sh $(PYENV) python/requirements.txt
 
 # --- the library -----------------------------------------------------------
 

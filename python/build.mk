@@ -2,12 +2,12 @@
 # python/requirements.txt (never the system Python's site-packages), and
 # the skog package installed into it against this build's libskog.
 # `make pyenv` makes it; the hosts' builds (plugins/fmu, plugins/mujoco)
-# take headers and libraries from it. Once made it is reused offline; it
-# is remade when requirements.txt changes.
+# take headers and libraries from it. Once made it is reused offline;
+# make deps remakes it when requirements.txt changes (python/pyenv.sh).
 # Included by the top-level Makefile before the plug-ins; paths are from the top.
 #
-# Other parts may use: PYENV, PYENV_STAMP (a prerequisite meaning "the venv
-# is there"), PYENV_PY (its python), PYENV_SITE (its site-packages),
+# Other parts may use: PYENV, PYENV_STAMP (an order-only prerequisite: "the
+# venv is there"), PYENV_PY (its python), PYENV_SITE (its site-packages),
 # SKOG_PY_STAMP (the skog package is installed), PYTHON_TESTS (pytest
 # files or folders; parts add theirs).
 
@@ -24,16 +24,12 @@ PYTHON_TESTS += python/tests
 .PHONY: pyenv python-tests
 pyenv: $(PYENV_STAMP) $(SKOG_PY_STAMP)
 
-$(PYENV_STAMP): python/requirements.txt
-	@echo "pyenv: creating $(PYENV) with the PyPI packages of $<"
-	rm -rf $(PYENV)
-	python3 -m venv $(PYENV)
-	$(PYENV)/bin/pip install --quiet --disable-pip-version-check -r $<
-	cp $< $@
+$(PYENV_STAMP):
+	@sh python/pyenv.sh $(PYENV) python/requirements.txt
 
 # pip builds in python/build (ignored by git); no build isolation, so that a
 # reinstall needs no network.
-$(SKOG_PY_STAMP): $(PYENV_STAMP) $(SKOG_PY_SRC) $(BUILD)/lib/libskog.so
+$(SKOG_PY_STAMP): $(SKOG_PY_SRC) $(BUILD)/lib/libskog.so | $(PYENV_STAMP)
 	SKOG_LIBRARY=$(abspath $(BUILD)/lib/libskog.so.0) $(PYENV)/bin/pip install --quiet \
 	  --disable-pip-version-check --no-build-isolation --no-deps --force-reinstall ./python
 	touch $@
