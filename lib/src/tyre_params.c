@@ -7,8 +7,6 @@
  * gets. Parsing, get, set, validation and the docs table all read that row,
  * so a key is described in one place. docs/formats/tyre.md is the user's
  * side of this file. */
-#include <errno.h>
-#include <locale.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -17,6 +15,7 @@
 #include <string.h>
 
 #include "error_report.h"
+#include "tir_text.h"
 #include "tyre_params.h"
 
 /* --- sections ------------------------------------------------------------ */
@@ -41,40 +40,6 @@ static const char *const section_names[SEC_COUNT] = {
     "MDI_HEADER", "UNITS",    "MODEL",        "DIMENSION", "OPERATING_CONDITIONS", "DISCRETISATION",
     "VERTICAL",   "FRICTION", "LONGITUDINAL", "LATERAL",   "TRANSIENT",            "CONTACT_AREA"};
 
-/* --- units ---------------------------------------------------------------- */
-
-/* The base quantities a file's [UNITS] may choose. PRESSURE is the
- * project's addition; without it a pressure is FORCE/LENGTH^2, as ADAMS
- * reads INFLATION_PRESSURE. MASS is accepted and checked but no key uses it. */
-enum { U_LENGTH, U_FORCE, U_ANGLE, U_MASS, U_TIME, U_PRESSURE, U_COUNT };
-
-static const char *const unit_keys[U_COUNT] = {"LENGTH", "FORCE", "ANGLE", "MASS", "TIME", "PRESSURE"};
-
-typedef struct {
-  int quantity;
-  const char *name; /* case-insensitive */
-  double si;        /* one of these in SI */
-} unit_name;
-
-static const unit_name unit_names[] = {
-    {U_LENGTH, "meter", 1.0},       {U_LENGTH, "metre", 1.0},       {U_LENGTH, "m", 1.0},
-    {U_LENGTH, "millimeter", 1e-3}, {U_LENGTH, "millimetre", 1e-3}, {U_LENGTH, "mm", 1e-3},
-    {U_LENGTH, "centimeter", 1e-2}, {U_LENGTH, "centimetre", 1e-2}, {U_LENGTH, "cm", 1e-2},
-    {U_LENGTH, "inch", 0.0254},     {U_LENGTH, "in", 0.0254},
-    {U_FORCE, "newton", 1.0},       {U_FORCE, "n", 1.0},            {U_FORCE, "kilonewton", 1e3},
-    {U_FORCE, "kn", 1e3},           {U_FORCE, "pound_force", 4.4482216152605},
-    {U_FORCE, "lbf", 4.4482216152605},
-    {U_ANGLE, "radians", 1.0},      {U_ANGLE, "radian", 1.0},       {U_ANGLE, "rad", 1.0},
-    {U_ANGLE, "degrees", 0.017453292519943295}, {U_ANGLE, "degree", 0.017453292519943295},
-    {U_ANGLE, "deg", 0.017453292519943295},
-    {U_MASS, "kg", 1.0},            {U_MASS, "kilogram", 1.0},      {U_MASS, "gram", 1e-3},
-    {U_MASS, "g", 1e-3},            {U_MASS, "tonne", 1e3},
-    {U_TIME, "second", 1.0},        {U_TIME, "seconds", 1.0},       {U_TIME, "sec", 1.0},
-    {U_TIME, "s", 1.0},             {U_TIME, "millisecond", 1e-3},  {U_TIME, "ms", 1e-3},
-    {U_PRESSURE, "pascal", 1.0},    {U_PRESSURE, "pa", 1.0},        {U_PRESSURE, "kilopascal", 1e3},
-    {U_PRESSURE, "kpa", 1e3},       {U_PRESSURE, "bar", 1e5},       {U_PRESSURE, "psi", 6894.757293168361},
-};
-
 /* --- the key table --------------------------------------------------------- */
 
 enum {
@@ -90,7 +55,7 @@ typedef struct {
   int section;
   size_t offset;     /* into struct skog_tyre_params */
   const char *unit;  /* SI unit as written in messages and docs ("" = none) */
-  signed char dim[U_COUNT]; /* exponents of the base units the file value is in */
+  signed char dim[SK_U_COUNT]; /* exponents of the base units the file value is in */
   double min, max;
   unsigned flags;
   double def;    /* the documented default tyre (tyres/forestry_600_55_26.5_100kPa.tir) */
@@ -171,12 +136,12 @@ static const sk_tyre_key sk_tyre_keys[] = {
 /* Keys of the file that are not parameters: the header, units and model
  * identification. Each takes a quoted string except FILE_VERSION. */
 enum { M_FILE_TYPE, M_FILE_VERSION, M_FILE_FORMAT, M_PROPERTY_FILE_FORMAT, M_UNIT0 };
-#define NMETA (M_UNIT0 + U_COUNT)
+#define NMETA (M_UNIT0 + SK_U_COUNT)
 
 static const char *meta_name(int m) {
   static const char *const names[M_UNIT0] = {"FILE_TYPE", "FILE_VERSION", "FILE_FORMAT",
                                              "PROPERTY_FILE_FORMAT"};
-  return m < M_UNIT0 ? names[m] : unit_keys[m - M_UNIT0];
+  return m < M_UNIT0 ? names[m] : sk_tir_unit_keys[m - M_UNIT0];
 }
 
 static int meta_section(int m) {
@@ -196,48 +161,22 @@ static double field_get(const skog_tyre_params *p, const sk_tyre_key *k) {
   return *(const double *)(const void *)((const char *)p + k->offset);
 }
 
-static int upper(int c) { return (c >= 'a' && c <= 'z') ? c - 'a' + 'A' : c; }
-
-/* Case-insensitive: a (n bytes) equals the NUL-terminated b. */
-static int name_equal(const char *a, size_t n, const char *b) {
-  size_t i = 0;
-  for (; i < n && b[i]; i++)
-    if (upper((unsigned char)a[i]) != upper((unsigned char)b[i])) return 0;
-  return i == n && b[i] == '\0';
-}
-
 static const sk_tyre_key *find_key(const char *s, size_t n) {
   for (size_t i = 0; i < NKEYS; i++)
-    if (name_equal(s, n, sk_tyre_keys[i].name)) return &sk_tyre_keys[i];
+    if (sk_tir_name_equal(s, n, sk_tyre_keys[i].name)) return &sk_tyre_keys[i];
   return NULL;
 }
 
 static int find_meta(const char *s, size_t n) {
   for (int m = 0; m < NMETA; m++)
-    if (name_equal(s, n, meta_name(m))) return m;
+    if (sk_tir_name_equal(s, n, meta_name(m))) return m;
   return -1;
 }
 
 static int find_section(const char *s, size_t n) {
   for (int i = 0; i < SEC_COUNT; i++)
-    if (name_equal(s, n, section_names[i])) return i;
+    if (sk_tir_name_equal(s, n, section_names[i])) return i;
   return -1;
-}
-
-/* A printable, bounded copy of untrusted text for a message. */
-static void printable(char *dst, size_t cap, const char *s, size_t n) {
-  size_t j = 0;
-  const size_t limit = 40;
-  for (size_t i = 0; i < n && j + 4 < cap; i++) {
-    if (i == limit) {
-      memcpy(dst + j, "...", 3);
-      j += 3;
-      break;
-    }
-    unsigned char c = (unsigned char)s[i];
-    dst[j++] = (c >= 0x20 && c < 0x7f) ? (char)c : '?';
-  }
-  dst[j] = '\0';
 }
 
 /* "[0, 5] m", "(0, 5] m", "an odd whole number in [1, 15]" */
@@ -342,7 +281,7 @@ int skog_tyre_params_set(skog_tyre_params *params, const char *key, double value
   size_t n = strlen(key);
   const sk_tyre_key *k = find_key(key, n);
   if (!k) {
-    printable(shown, sizeof shown, key, n);
+    sk_tir_printable(shown, sizeof shown, key, n);
     return sk_fail(err, SKOG_EKEY, "%s: unknown tyre parameter key", shown);
   }
   if (!isfinite(value)) return sk_fail(err, SKOG_EINVAL, "%s: value is not finite", k->name);
@@ -366,9 +305,6 @@ int skog_tyre_params_set(skog_tyre_params *params, const char *key, double value
 
 /* --- the property file ---------------------------------------------------------- */
 
-#define SK_TIR_MAX_LINE 1024                /* bytes of one line, without its end */
-#define SK_TIR_MAX_FILE (16u * 1024u * 1024u) /* a property file is a few kB */
-
 typedef struct {
   const char *name;
   skog_error *err;
@@ -376,7 +312,7 @@ typedef struct {
   unsigned key_line[NKEYS];
   double raw[NKEYS]; /* as written, in the file's units */
   unsigned meta_line[NMETA];
-  double unit_si[U_COUNT]; /* SI value of the file's unit of each quantity */
+  double unit_si[SK_U_COUNT]; /* SI value of the file's unit of each quantity */
   unsigned section_first[SEC_COUNT], section_last[SEC_COUNT];
   int section; /* current, -1 before the first */
 } tir_reader;
@@ -398,105 +334,11 @@ static int at(tir_reader *r, unsigned line, int code, const char *key, const cha
   return sk_fail(r->err, code, "%s:%u: %s", r->name, line, what);
 }
 
-static int is_space(char c) { return c == ' ' || c == '\t'; }
-static int is_name_start(char c) {
-  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_';
-}
-static int is_name_char(char c) { return is_name_start(c) || (c >= '0' && c <= '9'); }
-static int is_digit(char c) { return c >= '0' && c <= '9'; }
-
-/* [+-] (digits [. digits] | . digits) [(e|E) [+-] digits], all of s[0..n). */
-static int number_syntax(const char *s, size_t n) {
-  size_t i = 0, digits = 0;
-  if (i < n && (s[i] == '+' || s[i] == '-')) i++;
-  while (i < n && is_digit(s[i])) i++, digits++;
-  if (i < n && s[i] == '.') {
-    i++;
-    while (i < n && is_digit(s[i])) i++, digits++;
-  }
-  if (digits == 0) return 0;
-  if (i < n && (s[i] == 'e' || s[i] == 'E')) {
-    i++;
-    if (i < n && (s[i] == '+' || s[i] == '-')) i++;
-    size_t ed = 0;
-    while (i < n && is_digit(s[i])) i++, ed++;
-    if (ed == 0) return 0;
-  }
-  return i == n;
-}
-
-/* strtod of a checked decimal number whatever the caller's locale (the
- * library must read "0.67" the same in a program that set LC_NUMERIC). */
-static double parse_number(const char *s, size_t n) {
-  char buf[SK_TIR_MAX_LINE + 1];
-  memcpy(buf, s, n);
-  buf[n] = '\0';
-  const struct lconv *lc = localeconv();
-  char point = (lc && lc->decimal_point && lc->decimal_point[0]) ? lc->decimal_point[0] : '.';
-  if (point != '.') {
-    char *dot = strchr(buf, '.');
-    if (dot) *dot = point;
-  }
-  return strtod(buf, NULL);
-}
-
-/* The rest of a line after a value: only blanks or a comment may follow. */
-static int rest_is_blank(const char *s, size_t n) {
-  for (size_t i = 0; i < n; i++) {
-    if (s[i] == '$') return 1;
-    if (!is_space(s[i])) return 0;
-  }
-  return 1;
-}
-
-/* A unit string for quantity q; returns its SI value or 0 if unknown. */
-static double unit_value(int q, const char *s, size_t n) {
-  for (size_t i = 0; i < sizeof unit_names / sizeof unit_names[0]; i++)
-    if (unit_names[i].quantity == q && name_equal(s, n, unit_names[i].name))
-      return unit_names[i].si;
-  return 0;
-}
-
-static void unit_list(int q, char *buf, size_t cap) {
-  size_t j = 0;
-  buf[0] = '\0';
-  for (size_t i = 0; i < sizeof unit_names / sizeof unit_names[0]; i++) {
-    if (unit_names[i].quantity != q) continue;
-    int w = snprintf(buf + j, cap - j, "%s%s", j ? ", " : "", unit_names[i].name);
-    if (w < 0 || (size_t)w >= cap - j) break;
-    j += (size_t)w;
-  }
-}
-
-/* A value: a single-quoted string or a bare token, then blanks or a comment. */
-typedef struct {
-  int quoted;
-  const char *s;
-  size_t n;
-} tir_value;
-
-static int read_value(tir_reader *r, const char *key, const char *s, size_t n, tir_value *v) {
-  size_t i = 0;
-  while (i < n && is_space(s[i])) i++;
-  if (i == n || s[i] == '$') return at(r, r->lines, SKOG_EFORMAT, key, "no value after '='");
-  if (s[i] == '\'') {
-    size_t start = ++i;
-    while (i < n && s[i] != '\'') i++;
-    if (i == n) return at(r, r->lines, SKOG_EFORMAT, key, "unterminated quote");
-    v->quoted = 1, v->s = s + start, v->n = i - start;
-    i++;
-  } else {
-    size_t start = i;
-    while (i < n && !is_space(s[i]) && s[i] != '$') i++;
-    v->quoted = 0, v->s = s + start, v->n = i - start;
-  }
-  if (!rest_is_blank(s + i, n - i)) {
-    char shown[64];
-    while (i < n && is_space(s[i])) i++;
-    printable(shown, sizeof shown, s + i, n - i);
-    return at(r, r->lines, SKOG_EFORMAT, key, "unexpected text after the value: '%s'", shown);
-  }
-  return SKOG_OK;
+static int read_value(tir_reader *r, const char *key, const char *s, size_t n,
+                      sk_tir_value *v) {
+  char why[160];
+  int rc = sk_tir_read_value(s, n, v, why, sizeof why);
+  return rc ? at(r, r->lines, rc, key, "%s", why) : SKOG_OK;
 }
 
 /* The section a key belongs in, checked against where it stands. */
@@ -509,12 +351,12 @@ static int check_section(tir_reader *r, const char *key, int wanted) {
             section_names[r->section], section_names[wanted]);
 }
 
-static int read_meta(tir_reader *r, int m, const tir_value *v) {
+static int read_meta(tir_reader *r, int m, const sk_tir_value *v) {
   const char *key = meta_name(m);
   char shown[64];
-  printable(shown, sizeof shown, v->s, v->n);
+  sk_tir_printable(shown, sizeof shown, v->s, v->n);
   if (m == M_FILE_VERSION) {
-    if (v->quoted || !number_syntax(v->s, v->n) || !isfinite(parse_number(v->s, v->n)))
+    if (v->quoted || !sk_tir_number_syntax(v->s, v->n) || !isfinite(sk_tir_parse_number(v->s, v->n)))
       return at(r, r->lines, SKOG_EFORMAT, key, "'%s' is not a number", shown);
     return SKOG_OK;
   }
@@ -522,25 +364,25 @@ static int read_meta(tir_reader *r, int m, const tir_value *v) {
     return at(r, r->lines, SKOG_EFORMAT, key, "expected a quoted string, found '%s'", shown);
   switch (m) {
     case M_FILE_TYPE:
-      if (!name_equal(v->s, v->n, "tir"))
+      if (!sk_tir_name_equal(v->s, v->n, "tir"))
         return at(r, r->lines, SKOG_EFORMAT, key, "'%s' is not 'tir'", shown);
       return SKOG_OK;
     case M_FILE_FORMAT:
-      if (!name_equal(v->s, v->n, "ASCII"))
+      if (!sk_tir_name_equal(v->s, v->n, "ASCII"))
         return at(r, r->lines, SKOG_EUNSUPPORTED, key, "'%s' is not supported (only 'ASCII')",
                   shown);
       return SKOG_OK;
     case M_PROPERTY_FILE_FORMAT:
-      if (!name_equal(v->s, v->n, PROPERTY_FILE_FORMAT))
+      if (!sk_tir_name_equal(v->s, v->n, PROPERTY_FILE_FORMAT))
         return at(r, r->lines, SKOG_EUNSUPPORTED, key,
                   "'%s' is not a five-disc tyre ('" PROPERTY_FILE_FORMAT "')", shown);
       return SKOG_OK;
     default: {
       int q = m - M_UNIT0;
-      double si = unit_value(q, v->s, v->n);
+      double si = sk_tir_unit_value(q, v->s, v->n);
       if (si == 0) {
         char known[200];
-        unit_list(q, known, sizeof known);
+        sk_tir_unit_list(q, known, sizeof known);
         return at(r, r->lines, SKOG_EUNSUPPORTED, key, "unknown unit '%s' (known: %s)", shown,
                   known);
       }
@@ -552,12 +394,12 @@ static int read_meta(tir_reader *r, int m, const tir_value *v) {
 
 static int read_key_line(tir_reader *r, const char *s, size_t n) {
   size_t i = 0;
-  while (i < n && is_name_char(s[i])) i++;
+  while (i < n && sk_tir_is_name_char(s[i])) i++;
   const char *name = s;
   size_t name_n = i;
-  while (i < n && is_space(s[i])) i++;
+  while (i < n && sk_tir_is_space(s[i])) i++;
   char shown[64];
-  printable(shown, sizeof shown, name, name_n);
+  sk_tir_printable(shown, sizeof shown, name, name_n);
   if (i == n || s[i] != '=')
     return at(r, r->lines, SKOG_EFORMAT, NULL,
               "not a section, 'KEY = value', comment or blank line");
@@ -570,15 +412,15 @@ static int read_key_line(tir_reader *r, const char *s, size_t n) {
   if (rc) return rc;
   unsigned *seen = k ? &r->key_line[k - sk_tyre_keys] : &r->meta_line[m];
   if (*seen) return at(r, r->lines, SKOG_EFORMAT, key, "duplicate key (first at line %u)", *seen);
-  tir_value v = {0, NULL, 0};
+  sk_tir_value v = {0, NULL, 0};
   rc = read_value(r, key, s + i, n - i, &v);
   if (rc) return rc;
   *seen = r->lines;
   if (m >= 0) return read_meta(r, m, &v);
-  printable(shown, sizeof shown, v.s, v.n);
-  if (v.quoted || !number_syntax(v.s, v.n))
+  sk_tir_printable(shown, sizeof shown, v.s, v.n);
+  if (v.quoted || !sk_tir_number_syntax(v.s, v.n))
     return at(r, r->lines, SKOG_EFORMAT, key, "'%s' is not a number", shown);
-  double x = parse_number(v.s, v.n);
+  double x = sk_tir_parse_number(v.s, v.n);
   if (!isfinite(x)) return at(r, r->lines, SKOG_ERANGE, key, "'%s' is too large", shown);
   r->raw[k - sk_tyre_keys] = x;
   return SKOG_OK;
@@ -586,16 +428,16 @@ static int read_key_line(tir_reader *r, const char *s, size_t n) {
 
 static int read_section_line(tir_reader *r, const char *s, size_t n) {
   size_t i = 1;
-  while (i < n && is_space(s[i])) i++;
+  while (i < n && sk_tir_is_space(s[i])) i++;
   size_t start = i;
-  while (i < n && is_name_char(s[i])) i++;
+  while (i < n && sk_tir_is_name_char(s[i])) i++;
   size_t name_n = i - start;
-  while (i < n && is_space(s[i])) i++;
+  while (i < n && sk_tir_is_space(s[i])) i++;
   if (i == n || s[i] != ']' || name_n == 0)
     return at(r, r->lines, SKOG_EFORMAT, NULL, "malformed section header (expected '[NAME]')");
   char shown[64];
-  printable(shown, sizeof shown, s + start, name_n);
-  if (!rest_is_blank(s + i + 1, n - i - 1))
+  sk_tir_printable(shown, sizeof shown, s + start, name_n);
+  if (!sk_tir_rest_is_blank(s + i + 1, n - i - 1))
     return at(r, r->lines, SKOG_EFORMAT, NULL, "unexpected text after [%s]", shown);
   int sec = find_section(s + start, name_n);
   if (sec < 0) return at(r, r->lines, SKOG_EFORMAT, NULL, "[%s]: unknown section", shown);
@@ -608,18 +450,13 @@ static int read_section_line(tir_reader *r, const char *s, size_t n) {
 }
 
 static int read_line(tir_reader *r, const char *s, size_t n) {
-  for (size_t i = 0; i < n; i++) {
-    unsigned char c = (unsigned char)s[i];
-    if (c == 0) return at(r, r->lines, SKOG_EFORMAT, NULL, "NUL byte at column %zu", i + 1);
-    if (c < 0x20 && c != '\t')
-      return at(r, r->lines, SKOG_EFORMAT, NULL, "control character 0x%02x at column %zu", c,
-                i + 1);
-  }
+  char why[96];
+  if (sk_tir_check_bytes(s, n, why, sizeof why)) return at(r, r->lines, SKOG_EFORMAT, NULL, "%s", why);
   size_t i = 0;
-  while (i < n && is_space(s[i])) i++;
+  while (i < n && sk_tir_is_space(s[i])) i++;
   if (i == n || s[i] == '$') return SKOG_OK;
   if (s[i] == '[') return read_section_line(r, s + i, n - i);
-  if (is_name_start(s[i])) return read_key_line(r, s + i, n - i);
+  if (sk_tir_is_name_start(s[i])) return read_key_line(r, s + i, n - i);
   return at(r, r->lines, SKOG_EFORMAT, NULL,
             "not a section, 'KEY = value', comment or blank line");
 }
@@ -642,8 +479,8 @@ static int finish(tir_reader *r, skog_tyre_params *p) {
       return at(r, section_end(r, k->section), SKOG_EKEY, k->name,
                 "missing required key (in [%s])", section_names[k->section]);
   }
-  if (!r->meta_line[M_UNIT0 + U_PRESSURE])
-    r->unit_si[U_PRESSURE] = r->unit_si[U_FORCE] / (r->unit_si[U_LENGTH] * r->unit_si[U_LENGTH]);
+  if (!r->meta_line[M_UNIT0 + SK_U_PRESSURE])
+    r->unit_si[SK_U_PRESSURE] = r->unit_si[SK_U_FORCE] / (r->unit_si[SK_U_LENGTH] * r->unit_si[SK_U_LENGTH]);
   /* Convert to SI and check the ranges; of several bad values the one
    * nearest the top of the file is reported. */
   const sk_tyre_key *bad = NULL;
@@ -654,7 +491,7 @@ static int finish(tir_reader *r, skog_tyre_params *p) {
       continue;
     }
     double scale = 1.0;
-    for (int q = 0; q < U_COUNT; q++)
+    for (int q = 0; q < SK_U_COUNT; q++)
       for (int e = 0; e < abs(k->dim[q]); e++)
         scale = k->dim[q] > 0 ? scale * r->unit_si[q] : scale / r->unit_si[q];
     double v = r->raw[i] * scale;
@@ -711,17 +548,12 @@ int skog_tyre_params_load_memory(const char *text, size_t size, const char *name
   r->name = name;
   r->err = err;
   r->section = -1;
-  for (int q = 0; q < U_COUNT; q++) r->unit_si[q] = 1.0;
+  for (int q = 0; q < SK_U_COUNT; q++) r->unit_si[q] = 1.0;
 
   int rc = SKOG_OK;
-  size_t pos = 0;
-  if (size >= 3 && memcmp(text, "\xEF\xBB\xBF", 3) == 0) pos = 3; /* a UTF-8 byte-order mark */
-  while (pos < size && rc == SKOG_OK) {
-    const char *line = text + pos;
-    const char *nl = memchr(line, '\n', size - pos);
-    size_t n = nl ? (size_t)(nl - line) : size - pos;
-    pos += n + (nl ? 1 : 0);
-    if (n > 0 && line[n - 1] == '\r') n--; /* CRLF */
+  size_t pos = 0, n;
+  const char *line;
+  while (rc == SKOG_OK && sk_tir_next_line(text, size, &pos, &line, &n)) {
     r->lines++;
     if (n > SK_TIR_MAX_LINE) {
       rc = at(r, r->lines, SKOG_EFORMAT, NULL, "line longer than %d bytes", SK_TIR_MAX_LINE);
@@ -743,49 +575,14 @@ int skog_tyre_params_load_memory(const char *text, size_t size, const char *name
   return SKOG_OK;
 }
 
-static void describe_errno(int e, char *buf, size_t n) {
-  if (strerror_r(e, buf, n) != 0) snprintf(buf, n, "error %d", e);
-}
-
 int skog_tyre_params_load(const char *path, skog_tyre_params **out, skog_error *err) {
   sk_clear_error(err);
   if (!out) return sk_fail(err, SKOG_EINVAL, "out is NULL");
   *out = NULL;
   if (!path) return sk_fail(err, SKOG_EINVAL, "path is NULL");
-  char why[128];
-  FILE *f = fopen(path, "rb");
-  if (!f) {
-    describe_errno(errno, why, sizeof why);
-    return sk_fail(err, SKOG_EIO, "%s: cannot open: %s", path, why);
-  }
-  /* Read to the end in chunks: works on pipes and never trusts a size. */
-  size_t cap = 8192, size = 0;
-  char *buf = malloc(cap);
-  int rc = buf ? SKOG_OK : sk_fail(err, SKOG_ENOMEM, "%s: out of memory", path);
-  while (rc == SKOG_OK) {
-    if (size == cap) {
-      if (cap >= SK_TIR_MAX_FILE) {
-        rc = sk_fail(err, SKOG_EFORMAT, "%s: too large for a tyre property file", path);
-        break;
-      }
-      char *bigger = realloc(buf, cap * 2);
-      if (!bigger) {
-        rc = sk_fail(err, SKOG_ENOMEM, "%s: out of memory", path);
-        break;
-      }
-      buf = bigger, cap *= 2;
-    }
-    size_t got = fread(buf + size, 1, cap - size, f);
-    size += got;
-    if (got == 0) {
-      if (ferror(f)) {
-        describe_errno(errno, why, sizeof why);
-        rc = sk_fail(err, SKOG_EIO, "%s: cannot read: %s", path, why);
-      }
-      break;
-    }
-  }
-  fclose(f);
+  char *buf;
+  size_t size;
+  int rc = sk_tir_read_file(path, SK_TIR_MAX_FILE, "tyre property file", &buf, &size, err);
   if (rc == SKOG_OK) rc = skog_tyre_params_load_memory(buf, size, path, out, err);
   free(buf);
   return rc;
@@ -814,20 +611,10 @@ int sk_tyre_key_info_at(size_t i, sk_tyre_key_info *out) {
   return SKOG_OK;
 }
 
-/* %.17g with a '.' whatever the locale: exact for every double. */
-static void format_number(char *buf, size_t cap, double v) {
-  snprintf(buf, cap, "%.17g", v);
-  const struct lconv *lc = localeconv();
-  char point = (lc && lc->decimal_point && lc->decimal_point[0]) ? lc->decimal_point[0] : '.';
-  if (point != '.')
-    for (char *c = buf; *c; c++)
-      if (*c == point) *c = '.';
-}
-
 int sk_tyre_params_write(const skog_tyre_params *params, FILE *f, const char *title) {
   if (!params || !f) return SKOG_EINVAL;
   char clean[SK_TIR_MAX_LINE / 2];
-  if (title) printable(clean, sizeof clean, title, strlen(title));
+  if (title) sk_tir_printable(clean, sizeof clean, title, strlen(title));
   fprintf(f, "$ Skog five-disc tyre property file (docs/formats/tyre.md)%s%s\n",
           title ? ": " : "", title ? clean : "");
   fprintf(f, "[MDI_HEADER]\nFILE_TYPE = 'tir'\nFILE_VERSION = 1.0\nFILE_FORMAT = 'ASCII'\n");
@@ -840,7 +627,7 @@ int sk_tyre_params_write(const skog_tyre_params *params, FILE *f, const char *ti
       const sk_tyre_key *k = &sk_tyre_keys[i];
       if (k->section != sec) continue;
       char num[40];
-      format_number(num, sizeof num, field_get(params, k));
+      sk_tir_format_number(num, sizeof num, field_get(params, k));
       fprintf(f, "%-20s = %-24s $ %s%s%s\n", k->name, num, k->unit, k->unit[0] ? ", " : "",
               k->meaning);
     }
