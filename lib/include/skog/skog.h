@@ -6,5 +6,6 @@
 #include "error.h"
 #include "terrain.h"
 #include "tyre.h"
+#include "soil.h"
 
 #endif /* SKOG_H */
