@@ -23,9 +23,9 @@ static int check_params(const struct skog_tyre_params *p, skog_error *err) {
       return sk_fail(err, SKOG_EINVAL, "tyre parameter set: field %zu is not finite", k);
   if (!(p->unloaded_radius > 0 && p->width > 0))
     return sk_fail(err, SKOG_ERANGE, "tyre: UNLOADED_RADIUS and WIDTH must be > 0");
-  if (!(p->discs >= 1 && p->discs <= 15 && fmod(p->discs, 2.0) == 1.0))
-    return sk_fail(err, SKOG_ERANGE, "tyre: DISCS must be an odd whole number in [1, 15] (%g)",
-                   p->discs);
+  if (!(p->discs >= 1 && p->discs <= SK_DISCS_MAX && fmod(p->discs, 2.0) == 1.0))
+    return sk_fail(err, SKOG_ERANGE, "tyre: DISCS must be an odd whole number in [1, %d] (%g)",
+                   SK_DISCS_MAX, p->discs);
   if (!(p->elements >= 8 && p->elements <= 1440 && p->elements == floor(p->elements)))
     return sk_fail(err, SKOG_ERANGE, "tyre: ELEMENTS must be a whole number in [8, 1440] (%g)",
                    p->elements);
@@ -92,8 +92,15 @@ int skog_tyre_create(const skog_tyre_params *params, skog_tyre **out, skog_error
   t->contact_of = malloc(all * sizeof *t->contact_of);
   t->contact = malloc(all * sizeof *t->contact);
   t->dres = calloc(ndz, sizeof *t->dres);
+  t->gap = malloc(all * sizeof *t->gap);
+  t->ring_d = calloc(all, sizeof *t->ring_d);
+  t->ring_p = calloc(all, sizeof *t->ring_p);
+  t->pinned = calloc(all, sizeof *t->pinned);
+  t->ring_work = malloc(8 * ne * sizeof *t->ring_work);
+  t->ring_soil = malloc(ne * sizeof *t->ring_soil);
   if (!t->cphi || !t->sphi || !t->disc || !t->state_s || !t->state_q || !t->defl ||
-      !t->contact_of || !t->contact || !t->dres) {
+      !t->contact_of || !t->contact || !t->dres || !t->gap || !t->ring_d || !t->ring_p ||
+      !t->pinned || !t->ring_work || !t->ring_soil) {
     skog_tyre_free(t);
     return sk_fail(err, SKOG_ENOMEM, "out of memory for a tyre of %zu elements", all);
   }
@@ -139,6 +146,9 @@ void skog_tyre_reset(skog_tyre *t) {
   memset(t->defl, 0, all * sizeof *t->defl);
   for (size_t k = 0; k < all; k++) t->contact_of[k] = -1;
   memset(t->dres, 0, nd * sizeof *t->dres);
+  memset(t->ring_d, 0, all * sizeof *t->ring_d);
+  memset(t->ring_p, 0, all * sizeof *t->ring_p);
+  memset(t->pinned, 0, all * sizeof *t->pinned);
   memset(&t->frame, 0, sizeof t->frame);
   t->ncontact = 0;
   t->stepped = 0;
@@ -155,6 +165,12 @@ void skog_tyre_free(skog_tyre *t) {
   free(t->contact_of);
   free(t->contact);
   free(t->dres);
+  free(t->gap);
+  free(t->ring_d);
+  free(t->ring_p);
+  free(t->pinned);
+  free(t->ring_work);
+  free(t->ring_soil);
   free(t);
 }
 
@@ -277,8 +293,10 @@ static void fill_output(skog_tyre *t, const sk_wheel_frame *f, skog_tyre_output 
   if (sliding) o->flags |= SKOG_TYRE_SLIDING;
 }
 
-static int step(skog_tyre *t, const skog_terrain *terrain, const skog_wheel_state *wheel_in,
-                double dt, skog_tyre_output *o) {
+/* The step: geometry, the deflection search, the ring (or the literal
+ * rule), the element forces, slip and friction, the output. */
+static int step(skog_tyre *t, const skog_terrain *terrain, const sk_tyre_hook *hook,
+                const skog_wheel_state *wheel_in, double dt, skog_tyre_output *o) {
   if (!t || !terrain || !wheel_in) return SKOG_EINVAL;
   if (wheel_in->struct_size < sizeof(size_t)) return SKOG_EINVAL;
   /* Read no more than the caller's struct holds. */
@@ -289,25 +307,38 @@ static int step(skog_tyre *t, const skog_terrain *terrain, const skog_wheel_stat
   if (!sk_wheel_frame_init(&f, &w)) return SKOG_EINVAL;
 
   /* The states change only if the whole step succeeds. */
-  double saved_s[16], saved_q[16];
+  double saved_s[SK_DISCS_MAX], saved_q[SK_DISCS_MAX];
   memcpy(saved_s, t->state_s, (size_t)t->nd * sizeof *saved_s);
   memcpy(saved_q, t->state_q, (size_t)t->nd * sizeof *saved_q);
 
   int flags = 0;
   int rc = sk_tyre_search(t, terrain, &f, &flags);
+  if (rc == SKOG_OK && hook && hook->laws) rc = hook->laws(hook->user, t, &f);
   if (rc == SKOG_OK) {
-    sk_ring_radial_forces(t, &f);
+    if (t->p.interradial_model >= 0.5)
+      rc = sk_ring_contacts(t);
+    else
+      sk_literal_forces(t);
+  }
+  if (rc == SKOG_OK) {
+    sk_contact_forces(t, &f);
     sk_ring_friction(t, &f, dt);
     o->flags = flags;
     fill_output(t, &f, o);
     if (!output_finite(o)) rc = SKOG_ERANGE;
   }
+  if (rc == SKOG_OK && hook && hook->commit) rc = hook->commit(hook->user, t, &f, dt);
   if (rc != SKOG_OK) {
+    const size_t all = (size_t)t->nd * (size_t)t->ne;
     memcpy(t->state_s, saved_s, (size_t)t->nd * sizeof *saved_s);
     memcpy(t->state_q, saved_q, (size_t)t->nd * sizeof *saved_q);
-    memset(t->defl, 0, (size_t)(t->nd * t->ne) * sizeof *t->defl);
-    for (int k = 0; k < t->nd * t->ne; k++) t->contact_of[k] = -1;
+    memset(t->defl, 0, all * sizeof *t->defl);
+    for (size_t k = 0; k < all; k++) t->contact_of[k] = -1;
     memset(t->dres, 0, (size_t)t->nd * sizeof *t->dres);
+    /* The ring's warm start may be half-updated: start it cold. */
+    memset(t->ring_d, 0, all * sizeof *t->ring_d);
+    memset(t->ring_p, 0, all * sizeof *t->ring_p);
+    memset(t->pinned, 0, all * sizeof *t->pinned);
     t->ncontact = 0;
     t->stepped = 0;
     return rc;
@@ -317,19 +348,24 @@ static int step(skog_tyre *t, const skog_terrain *terrain, const skog_wheel_stat
   return SKOG_OK;
 }
 
-int skog_tyre_step(skog_tyre *tyre, const skog_terrain *terrain, const skog_wheel_state *wheel,
-                   double dt, skog_tyre_output *out) {
+int sk_tyre_step_hooked(skog_tyre *tyre, const skog_terrain *terrain, const sk_tyre_hook *hook,
+                        const skog_wheel_state *wheel, double dt, skog_tyre_output *out) {
   if (!out) return SKOG_EINVAL;
   size_t size = out->struct_size;
   if (size < sizeof(size_t)) return SKOG_EINVAL;
   skog_tyre_output o;
   memset(&o, 0, sizeof o);
-  int rc = step(tyre, terrain, wheel, dt, &o);
+  int rc = step(tyre, terrain, hook, wheel, dt, &o);
   if (rc != SKOG_OK) memset(&o, 0, sizeof o);
   /* Write no more than the caller's struct holds; it keeps its size. */
   memcpy(out, &o, size < sizeof o ? size : sizeof o);
   out->struct_size = size;
   return rc;
+}
+
+int skog_tyre_step(skog_tyre *tyre, const skog_terrain *terrain, const skog_wheel_state *wheel,
+                   double dt, skog_tyre_output *out) {
+  return sk_tyre_step_hooked(tyre, terrain, NULL, wheel, dt, out);
 }
 
 /* --- elements -------------------------------------------------------------- */
@@ -363,10 +399,13 @@ int skog_tyre_elements(const skog_tyre *t, skog_tyre_element *buf, size_t n) {
       for (int a = 0; a < 3; a++) e.tip[a] = ct->q[a];
       e.in_contact = 1;
     } else if (t->stepped) {
+      /* A free element: the ring may deflect it (§4); its tip is where
+       * that puts it. */
       double u[3], cj[3];
+      e.deflection = t->defl[k];
       sk_element_dir(t, &t->frame, i, u);
       sk_disc_centre(t, &t->frame, j, cj);
-      for (int a = 0; a < 3; a++) e.tip[a] = cj[a] + t->disc[j].r * u[a];
+      for (int a = 0; a < 3; a++) e.tip[a] = cj[a] + (t->disc[j].r - e.deflection) * u[a];
     }
     memcpy((char *)buf + k * stride, &e, stride < sizeof e ? stride : sizeof e);
   }

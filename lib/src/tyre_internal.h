@@ -13,6 +13,10 @@
 #include "skog/tyre.h"
 #include "tyre_params.h"
 
+/* The most discs a tyre may have (DISCS; the step keeps per-disc states
+ * on its stack). */
+#define SK_DISCS_MAX 15
+
 /* The wheel in the step's frames (model.md §1). */
 typedef struct {
   double c[3];     /* wheel centre */
@@ -32,17 +36,34 @@ typedef struct {
   double area;      /* area one element in contact counts (§11): A_e, A_e/2 on shoulders */
 } sk_disc;
 
-/* One element in contact, in the step's contact list. */
+/* An element whose ray meets the ground: a candidate of the search, and
+ * after the ring solve an element in contact (the step's contact list). */
+typedef struct sk_soil_law_s sk_soil_law;
 typedef struct {
   int disc, index;  /* which element */
-  double d;         /* deflection d_i > 0 */
-  double q[3];      /* contact point */
+  double g;         /* the ground's bound g_i = r_j - t*_i > 0 (§3-4) */
+  double d;         /* deflection d_i after the ring solve */
+  double q[3];      /* contact point: where the ray meets the ground */
   double n[3];      /* unit ground normal there */
   double mu;        /* ground friction value there (not yet scaled by MU_SCALE) */
   double u[3];      /* element direction u_i */
+  int obstacle;     /* the ray's first crossing is a convex obstacle (rigid) */
+  int soil;         /* 1: a soil in series with the element, law below (§16) */
+  double z;         /* the soil's sinkage Z = g - d along the ray; 0 on rigid ground */
+  double p;         /* the ground's force p_i of (2), before damping */
   double F;         /* radial force, damping included, >= 0 */
   double N;         /* normal load F cos(gamma) */
   double f[3];      /* total force of the element on the wheel, world frame */
+  struct sk_soil_law_s {
+    double K;     /* Bekker modulus k_c/b + k_phi, Pa/m^n */
+    double n;     /* Bekker exponent */
+    double k_u;   /* unloading and reloading stiffness, Pa/m */
+    double z_p;   /* plastic sinkage so far, m */
+    double z_max; /* largest total sinkage so far, m */
+    double p_max; /* pressure at z_max, Pa */
+    double depth; /* D: the total sinkage cannot exceed it (the firm base), m */
+    double area;  /* A_e, m^2 */
+  } law;
 } sk_contact;
 
 /* Per disc results of a step. */
@@ -54,6 +75,12 @@ typedef struct {
   double s, alpha;    /* slip ratio and slip angle used for the friction */
   int sliding;
 } sk_disc_result;
+
+/* The ring solve's work, counted (tyre_ring.c). */
+typedef struct {
+  long active_set_passes; /* passes of the active-set update */
+  long newton_steps;      /* Newton steps over all passes */
+} sk_ring_stats;
 
 /* How elements are searched: the fast path culls and uses the grid search
  * of tyre_search_grid.c; the reference path raycasts every element from its
@@ -82,6 +109,15 @@ struct skog_tyre {
   sk_contact *contact;       /* capacity nd * ne */
   int ncontact;
   sk_disc_result *dres;      /* nd */
+
+  /* The ring (tyre_ring.c), per element (nd * ne), kept as the next
+   * step's warm start. */
+  double *gap;               /* g_i of the last search, -INFINITY: no ground */
+  double *ring_d, *ring_p;   /* the ring's d_i (free elements too) and p_i */
+  unsigned char *pinned;     /* held at the ground's bound */
+  double *ring_work;         /* scratch of the solve: 8 ne */
+  const sk_soil_law **ring_soil; /* ne: the laws of one disc's elements */
+  sk_ring_stats ring_stats;  /* counts since create, for benches */
   int stepped;               /* a step has filled the results */
   int searched;              /* elements whose ray was searched in the last step */
 };
@@ -125,21 +161,10 @@ double sk_height_bound(const skog_terrain *terrain, const double centre[2], cons
 
 /* --- tyre_ring.c --------------------------------------------------------- */
 
-/* A soil in series with an element (model.md §16), at the element's ground
- * point: sigma(Z) at the total sinkage Z below the undisturbed surface is 0
- * for Z <= z_p, k_u (Z - z_p) up to z_max (unloading and reloading), and
- * Bekker's K Z^n beyond (virgin loading); z_p = z_max - p_max / k_u. */
-typedef struct {
-  double K;     /* Bekker modulus k_c/b + k_phi, Pa/m^n */
-  double n;     /* Bekker exponent */
-  double k_u;   /* unloading and reloading stiffness, Pa/m */
-  double z_p;   /* plastic sinkage so far, m */
-  double z_max; /* largest total sinkage so far, m */
-  double p_max; /* pressure at z_max, Pa */
-  double depth; /* D: the total sinkage cannot exceed it (the firm base), m */
-  double area;  /* A_e, m^2 */
-} sk_soil_law;
-
+/* The soil law of sk_contact.law (model.md §16): sigma(Z) at the total
+ * sinkage Z below the undisturbed surface is 0 for Z <= z_p, k_u (Z - z_p)
+ * up to z_max (unloading and reloading), and Bekker's K Z^n beyond (virgin
+ * loading); z_p = z_max - p_max / k_u. */
 /* sigma(Z) in Pa, and its slope in *dsigma. */
 double sk_soil_pressure(const sk_soil_law *s, double Z, double *dsigma);
 
@@ -153,11 +178,6 @@ typedef struct {
   int max_passes, max_newton;     /* the solver's budget */
 } sk_ring_problem;
 
-typedef struct {
-  int active_set_passes; /* passes of the active-set update */
-  int newton_steps;      /* Newton steps over all passes */
-} sk_ring_stats;
-
 /* Solves pb: d (n, in: warm start; out: the deflections), p (n, out: the
  * ground's force on each element, >= 0), pinned (n, in: warm start; out:
  * the elements held at their bound), work (scratch of 8 n). stats may be
@@ -166,11 +186,25 @@ typedef struct {
 int sk_ring_solve(const sk_ring_problem *pb, double *d, double *p, unsigned char *pinned,
                   double *work, sk_ring_stats *stats);
 
+/* The solver's budget per disc and step; a ring needs a handful of each. */
+#define SK_RING_MAX_PASSES 50
+#define SK_RING_MAX_NEWTON 50
+
+/* INTERRADIAL_MODEL = 1: solves every disc's ring over the search's
+ * candidates (their g and soil laws), keeps in the contact list only the
+ * elements the ground pushes (with their d, p and z), sets defl to the
+ * ring's deflections (free elements too) and contact_of. SKOG_OK or
+ * SKOG_ENOCONV. */
+int sk_ring_contacts(skog_tyre *t);
+
 /* --- tyre_force.c ------------------------------------------------------- */
 
-/* Radial forces of every contact (2)-(4), clamped, with the radial damper,
- * and the normal loads N_i (16). */
-void sk_ring_radial_forces(skog_tyre *t, const sk_wheel_frame *f);
+/* INTERRADIAL_MODEL = 0: p of every candidate by the first build's
+ * literal (3)-(4); all candidates stay in contact. */
+void sk_literal_forces(skog_tyre *t);
+/* The radial damper on p, the normal loads N_i (16) and each contact's
+ * force vector on the wheel. */
+void sk_contact_forces(skog_tyre *t, const sk_wheel_frame *f);
 
 /* --- tyre_slip.c -------------------------------------------------------- */
 
@@ -208,5 +242,20 @@ double sk_tyre_area_elements(const skog_tyre *t);
 
 /* Chooses the search path (SK_TYRE_PATH_*); for tests and benches. */
 void sk_tyre_set_path(skog_tyre *t, int path);
+
+/* What a ground with state (the soil of §16) does around a step: laws
+ * after the search, before the ring (fill each candidate's soil and law
+ * from the state at its q); commit after the forces of a step that
+ * succeeded (take the step's sinkage into the state). A non-zero return
+ * fails the step with that code. */
+typedef struct {
+  void *user;
+  int (*laws)(void *user, skog_tyre *t, const sk_wheel_frame *f);
+  int (*commit)(void *user, const skog_tyre *t, const sk_wheel_frame *f, double dt);
+} sk_tyre_hook;
+
+/* skog_tyre_step with a hook (NULL: none, exactly skog_tyre_step). */
+int sk_tyre_step_hooked(skog_tyre *tyre, const skog_terrain *terrain, const sk_tyre_hook *hook,
+                        const skog_wheel_state *wheel, double dt, skog_tyre_output *out);
 
 #endif

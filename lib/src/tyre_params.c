@@ -128,6 +128,8 @@ static const sk_tyre_key sk_tyre_keys[] = {
      "area A_e of one element in contact (§11); 0 = arc length x disc width"},
     {"OUTSIDE_MODE", SEC_MODEL, F(outside_mode), "", D_NONE, 0, 1, K_INT, 0, 0,
      "off the grid: 0 edge height held, 1 no contact (§12)"},
+    {"INTERRADIAL_MODEL", SEC_MODEL, F(interradial_model), "", D_NONE, 0, 1, K_INT, 1, 1,
+     "0 the first build's literal (3)-(4), 1 the radial-interradial ring (§4)"},
 };
 #undef F
 

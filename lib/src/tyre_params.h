@@ -37,6 +37,7 @@ struct skog_tyre_params {
   /* behaviour */
   double outside_mode;       /* OUTSIDE_MODE: 0 edge height held, 1 no contact off the grid */
   double inflation_pressure; /* INFLATION_PRESSURE, Pa: what the set was made for */
+  double interradial_model;  /* INTERRADIAL_MODEL: 0 literal (3)-(4), 1 the ring (§4) */
 };
 
 /* Added by tyre_params.c (append-only below this line). */

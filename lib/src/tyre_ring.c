@@ -157,6 +157,7 @@ static int newton(const sk_ring_problem *pb, double *d, const unsigned char *pin
                   double *work, int budget, double tol) {
   const int n = pb->n;
   double *rhs = work, *diag = work + n, *trial = work + 2 * n, *scratch = work + 3 * n;
+  int polished = 0;
   for (int it = 0; it <= budget; it++) {
     double worst = 0;
     for (int i = 0; i < n; i++) {
@@ -168,7 +169,13 @@ static int newton(const sk_ring_problem *pb, double *d, const unsigned char *pin
       rhs[i] = -r;
       if (fabs(r) > worst) worst = fabs(r);
     }
-    if (worst <= tol) return it;
+    /* Converged: one step more, which Newton's quadratic convergence takes
+     * to rounding, so that the answer does not depend on the warm start
+     * (a host's integrator differentiates the force by the hub's state). */
+    if (worst <= tol) {
+      if (polished || worst == 0) return it;
+      polished = 1;
+    }
     if (it == budget) break;
     for (int i = 0; i < n; i++) {
       double slope = pb->k1 + 2 * pb->k2 * fabs(d[i]) + 2 * pb->k;
@@ -225,9 +232,9 @@ int sk_ring_solve(const sk_ring_problem *pb, double *d, double *p, unsigned char
     return SKOG_OK;
   }
   /* A warm start may leave free elements below their bounds; the first
-   * pass pins them. Deflection tolerance: a force tol over the stiffest
-   * element's slope. */
-  const double dtol = tol / (pb->k1 + 4 * pb->k + 1e-300);
+   * pass pins them. A free element below its bound by any amount is pinned
+   * (a pinned one sits exactly on it), so that contact begins exactly where
+   * the ground is. */
   int passes = 0;
   for (; passes < pb->max_passes; passes++) {
     int used = newton(pb, d, pinned, nwork, pb->max_newton, tol);
@@ -238,7 +245,7 @@ int sk_ring_solve(const sk_ring_problem *pb, double *d, double *p, unsigned char
       if (pinned[i]) {
         /* The ground force must push: release a pull. */
         if (residual(pb, d, i) < -tol) pinned[i] = 0, changed = 1;
-      } else if (d[i] < lb[i] - dtol) {
+      } else if (d[i] < lb[i]) {
         pinned[i] = 1, d[i] = lb[i], changed = 1;
       }
     }
@@ -258,5 +265,59 @@ int sk_ring_solve(const sk_ring_problem *pb, double *d, double *p, unsigned char
     p[i] = total > 0 ? total : 0;
     if (!isfinite(d[i]) || !isfinite(p[i])) return SKOG_ENOCONV;
   }
+  return SKOG_OK;
+}
+
+/* --- the tyre's discs ------------------------------------------------------ */
+
+int sk_ring_contacts(skog_tyre *t) {
+  const int ne = t->ne;
+  sk_ring_problem pb;
+  pb.n = ne;
+  pb.k1 = t->k1, pb.k2 = t->k2, pb.k = t->k;
+  pb.tol = 1e-9 * (t->k1 + t->k) * t->p.unloaded_radius; /* §4 */
+  pb.max_passes = SK_RING_MAX_PASSES, pb.max_newton = SK_RING_MAX_NEWTON;
+  int kept = 0;
+  for (int j = 0; j < t->nd; j++) {
+    sk_disc_result *dr = &t->dres[j];
+    double *gap = t->gap + (size_t)j * ne, *d = t->ring_d + (size_t)j * ne;
+    double *p = t->ring_p + (size_t)j * ne, *defl = t->defl + (size_t)j * ne;
+    unsigned char *pinned = t->pinned + (size_t)j * ne;
+    sk_contact *cs = t->contact + dr->first;
+    const int first = kept;
+    if (dr->count == 0) {
+      /* No ground under the disc: the ring is at rest. */
+      for (int i = 0; i < ne; i++) d[i] = p[i] = defl[i] = 0, pinned[i] = 0;
+      dr->first = first;
+      continue;
+    }
+    int any_soil = 0;
+    for (int i = 0; i < ne; i++) gap[i] = -INFINITY, t->ring_soil[i] = NULL;
+    for (int m = 0; m < dr->count; m++) {
+      gap[cs[m].index] = cs[m].g;
+      if (cs[m].soil) t->ring_soil[cs[m].index] = &cs[m].law, any_soil = 1;
+    }
+    pb.g = gap;
+    pb.soil = any_soil ? t->ring_soil : NULL;
+    int rc = sk_ring_solve(&pb, d, p, pinned, t->ring_work, &t->ring_stats);
+    if (rc != SKOG_OK) return rc;
+    for (int i = 0; i < ne; i++) defl[i] = d[i];
+    /* In contact: the ground pushes (§4); the others are free, deflected
+     * or not, and leave the list. The order stays that of the search. */
+    for (int m = 0; m < dr->count; m++) {
+      sk_contact c = cs[m];
+      const int e = j * ne + c.index;
+      t->contact_of[e] = -1;
+      if (!(p[c.index] > 0)) continue;
+      c.d = d[c.index];
+      c.p = p[c.index];
+      c.z = c.soil ? c.g - c.d : 0;
+      t->contact[kept] = c;
+      t->contact_of[e] = kept++;
+    }
+    dr->first = first;
+    dr->count = kept - first;
+  }
+  t->ncontact = kept;
   return SKOG_OK;
 }

@@ -184,12 +184,22 @@ int sk_tyre_search(skog_tyre *t, const skog_terrain *terrain, const sk_wheel_fra
       sk_contact *c = &t->contact[t->ncontact];
       c->disc = j;
       c->index = i;
-      c->d = d;
+      c->g = c->d = d;
       c->q[0] = q[0], c->q[1] = q[1], c->q[2] = q[2];
       c->u[0] = ux, c->u[1] = uy, c->u[2] = uz;
       c->n[0] = -hit.dzdx, c->n[1] = -hit.dzdy, c->n[2] = 1;
       normalize3(c->n);
       c->mu = hit.mu;
+      /* Obstacles sit on the grid: a hit above the grid's own ground there
+       * is an obstacle's (only the library's raycast sees them). */
+      c->obstacle = 0;
+      if (how == SEARCH_RAYCAST && terrain->obstacle_count > 0) {
+        skog_terrain_point below;
+        int src = sk_ground_sample(terrain, q[0], q[1], &below);
+        if ((src == SKOG_OK || src == SKOG_EOUTSIDE) && q[2] > below.z + 1e-9) c->obstacle = 1;
+      }
+      c->soil = 0;
+      c->z = c->p = 0;
       c->F = c->N = 0;
       c->f[0] = c->f[1] = c->f[2] = 0;
       t->defl[j * ne + i] = d;

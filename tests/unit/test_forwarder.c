@@ -338,8 +338,9 @@ static void steering_rate_limit(void **state) {
 }
 
 /* With the plug-in: parked on flat ground, the tyre loads add up to the
- * weight after 3 s within 1 % (test_skog_sim_equilibrium.sh holds 0.5 %
- * after 8 s). */
+ * weight within 1 %, as a mean over 2-4 s: the dropped machine still
+ * swings then with a period near 2 s (test_skog_sim_equilibrium.sh holds
+ * 0.5 % over 7-8 s). */
 static void parked_loads_carry_the_weight(void **state) {
   (void)state;
   if (access(FORWARDER_PLUGIN, R_OK) != 0) {
@@ -355,13 +356,16 @@ static void parked_loads_carry_the_weight(void **state) {
   sim *s;
   skog_error err;
   assert_skog_ok(sim_create(&c, &s, &err), &err);
-  for (int i = 0; i < 3000; i++) assert_skog_ok(sim_step(s, &err), &err);
   double sum = 0;
-  for (int i = 0; i < sim_wheel_count(s); i++) {
-    sim_wheel_out w;
-    sim_wheel(s, i, &w);
-    assert_true(w.in_contact > 0);
-    sum += w.fz;
+  for (int i = 0; i < 4000; i++) {
+    assert_skog_ok(sim_step(s, &err), &err);
+    if (i < 2000) continue;
+    for (int k = 0; k < sim_wheel_count(s); k++) {
+      sim_wheel_out w;
+      sim_wheel(s, k, &w);
+      assert_true(w.in_contact > 0);
+      sum += w.fz / 2000;
+    }
   }
   double weight = sim_total_mass(s) * sim_gravity(s);
   assert_near(sum, weight, 0.01 * weight);

@@ -64,9 +64,12 @@ static void element_count_area_on_flat_ground(void **state) {
   const double r0 = param("UNLOADED_RADIUS"), W = param("WIDTH"), n = param("SUPERELLIPSE_N");
   const int nd = 5, ne = 72;
   const double W_eff = W * (nd - 1) / nd, G = sk_superellipse_area(1, 1, n) / 4;
+  /* The geometric count (40)-(42) of the elements whose rays reach the
+   * ground: the literal model keeps them all in contact; the ring lets the
+   * outermost lift (test_tyre_ring_tyre.c). */
   const tyre_key keys[] = {{"SHOULDER_DROP", 0}, {"CONTACT_HALF_WIDTH", W_eff / (2 * G)},
-                           {"ELEMENT_AREA", 0}};
-  skog_tyre *t = tyre_with(keys, 3);
+                           {"ELEMENT_AREA", 0}, {"INTERRADIAL_MODEL", 0}};
+  skog_tyre *t = tyre_with(keys, 4);
   skog_terrain *g = flat_plane(0.8);
   const double dphi = 2 * PI / ne;
   double worst = 0;

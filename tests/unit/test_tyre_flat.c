@@ -38,14 +38,18 @@ static double fz_closed_form(double r0, double W, int nd, int ne, double drop, d
   return total;
 }
 
+/* The first build's literal form: test_tyre_flat's closed forms are its own. */
+static const tyre_key literal = {"INTERRADIAL_MODEL", 0};
+
 static void fz_equals_the_sum_over_elements(void **state) {
   (void)state;
   /* The default tyre (crown drop 2 cm, interradial 5000 N/m), and one with
    * 7 discs of 60 elements so that the rescaled constants are exercised. */
-  const tyre_key variants[2][2] = {{{"DISCS", 5}, {"ELEMENTS", 72}}, {{"DISCS", 7}, {"ELEMENTS", 60}}};
+  const tyre_key variants[2][3] = {{{"DISCS", 5}, {"ELEMENTS", 72}, literal},
+                                   {{"DISCS", 7}, {"ELEMENTS", 60}, literal}};
   skog_terrain *g = flat_plane(0.8);
   for (int v = 0; v < 2; v++) {
-    skog_tyre *t = tyre_with(variants[v], 2);
+    skog_tyre *t = tyre_with(variants[v], 3);
     int nd = (int)variants[v][0].value, ne = (int)variants[v][1].value;
     double r0 = param("UNLOADED_RADIUS"), W = param("WIDTH"), drop = param("SHOULDER_DROP");
     double share = (72.0 / ne) * (5.0 / nd), membrane = (ne / 72.0) * (5.0 / nd);
@@ -90,17 +94,24 @@ static void load_deflection_is_monotone(void **state) {
   skog_terrain_free(g);
 }
 
-/* Fz with k = 0 and no crown drop at centre deflection delta. */
-static double fz_at(double elements, double discs, double k, double delta) {
-  const tyre_key keys[] = {{"ELEMENTS", elements}, {"DISCS", discs}, {"K_INTERRADIAL", k},
-                           {"SHOULDER_DROP", 0}};
-  skog_tyre *t = tyre_with(keys, 4);
+/* Fz with interradial stiffness k and no crown drop at centre deflection
+ * delta, for the first build's literal (3)-(4) (model 0) or the ring (1). */
+static double fz_model_at(int model, double elements, double discs, double k, double delta) {
+  const tyre_key keys[] = {{"ELEMENTS", elements},  {"DISCS", discs},
+                           {"K_INTERRADIAL", k},    {"SHOULDER_DROP", 0},
+                           {"INTERRADIAL_MODEL", model}};
+  skog_tyre *t = tyre_with(keys, 5);
   skog_terrain *g = flat_plane(0.8);
   skog_wheel_state w = wheel_at(0, 0, param("UNLOADED_RADIUS") - delta);
   double fz = press(t, g, &w).fz;
   skog_tyre_free(t);
   skog_terrain_free(g);
   return fz;
+}
+
+/* k = 0: the two models are the same independent springs. */
+static double fz_at(double elements, double discs, double k, double delta) {
+  return fz_model_at(1, elements, discs, k, delta);
 }
 
 static void fz_converges_with_the_element_count(void **state) {
@@ -162,6 +173,8 @@ static double interradial_limit(double r0, double k1, double k2, double k, doubl
 
 static void interradial_end_terms_converge_slowly(void **state) {
   (void)state;
+  /* The first build's literal (3)-(4), INTERRADIAL_MODEL = 0: kept beside
+   * the ring for the report's form (docs/model.md §4). */
   /* The interradial share of Fz on flat ground, e(N) = Fz(k)/Fz(0) - 1,
    * against N, beside its continuum limit (above). It rises from a few
    * tenths of a per cent at the default N = 72 towards the limit, which is
@@ -179,7 +192,7 @@ static void interradial_end_terms_converge_slowly(void **state) {
     char line[256];
     int at = snprintf(line, sizeof line, "delta %2d cm:", cm);
     for (int m = 0; m < 5; m++) {
-      e[m] = fz_at(Ns[m], 5, k, delta) / fz_at(Ns[m], 5, 0, delta) - 1;
+      e[m] = fz_model_at(0, Ns[m], 5, k, delta) / fz_at(Ns[m], 5, 0, delta) - 1;
       at += snprintf(line + at, sizeof line - (size_t)at, " N=%4.0f %6.2f%%", Ns[m], 100 * e[m]);
     }
     print_message("%s  limit %6.2f%%\n", line, 100 * limit);

@@ -54,8 +54,11 @@ static void interradial_difference_on_flat_ground(void **state) {
    * runs) it stays below 11 % (measured 10.5 %, typically 0.2-5 %);
    * without crown drop below 2 % (test_tyre_flat.c). */
   skog_terrain *g = flat_plane(0.8);
+  /* The first build's literal form (INTERRADIAL_MODEL = 0); the ring's
+   * flat-ground share is test_tyre_ring_tyre.c's. */
+  const tyre_key literal[] = {{"INTERRADIAL_MODEL", 0}};
   const tyre_key without_k[] = {{"K_INTERRADIAL", 0}};
-  skog_tyre *a = tyre_with(NULL, 0), *b = tyre_with(without_k, 1);
+  skog_tyre *a = tyre_with(literal, 1), *b = tyre_with(without_k, 1);
   double r0 = param("UNLOADED_RADIUS"), worst = 0, sum = 0;
   int n = 0;
   for (int mm = 20; mm <= 150; mm++) {

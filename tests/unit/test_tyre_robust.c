@@ -244,12 +244,13 @@ static void elements_accessor(void **state) {
     if (e.in_contact) {
       in_contact++;
       force += e.force * cos(e.theta - 0.5 * 3.14159265358979323846);
-      /* In contact means d > 0; a run end clamped by (3)-(4) carries nothing. */
+      /* In contact means d > 0 and the ground pushing (§4). */
       assert_true(e.deflection > 0 && e.force >= 0 && e.pressure >= 0);
       assert_near(e.tip[2], 0, 1e-9); /* contact points lie on the plane */
     } else {
-      assert_true(e.deflection == 0 && e.force == 0);
-      assert_true(e.tip[2] > -1e-9); /* free tips are above it */
+      /* Free: no force; the ring may deflect it, never below the ground. */
+      assert_true(e.deflection >= 0 && e.force == 0);
+      assert_true(e.tip[2] > -1e-9);
     }
   }
   assert_int_equal(in_contact, o.elements_in_contact);
