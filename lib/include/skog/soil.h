@@ -40,6 +40,57 @@ SKOG_API int skog_soil_params_get(const skog_soil_params *params, const char *ke
                                   double *value);
 SKOG_API void skog_soil_params_free(skog_soil_params *params);
 
+typedef struct skog_soil skog_soil;
+
+/* A soil over base (a grid terrain: the soil's surface is the grid's
+ * height, its nodes carry the state; base must outlive the soil and is not
+ * changed). The soil copies params. */
+SKOG_API int skog_soil_create(const skog_terrain *base, const skog_soil_params *params,
+                              skog_soil **out, skog_error *err);
+SKOG_API void skog_soil_free(skog_soil *soil);
+/* Undisturbed again: every node's sinkage and every tyre's record gone. */
+SKOG_API void skog_soil_reset(skog_soil *soil);
+
+/* The sinkage at (x, y) below the undisturbed surface, bilinear between
+ * the nodes: plastic (the rut that stays) and total (plastic plus the
+ * elastic part under the tyres' last steps). Either may be NULL.
+ * SKOG_EOUTSIDE off the grid (both 0). */
+SKOG_API int skog_soil_sinkage(const skog_soil *soil, double x, double y, double *plastic,
+                               double *total);
+
+/* Writes the deformed surface (the base's height less the plastic sinkage,
+ * friction layer kept) as a Skog grid file, atomically; its provenance text
+ * holds the rut depth's largest value and the nodes touched. */
+SKOG_API int skog_soil_save(const skog_soil *soil, const char *path, skog_error *err);
+/* The same grid with the rut depth (plastic sinkage, m, >= 0) as its
+ * height layer: for pictures and for geo2grid's exports. */
+SKOG_API int skog_soil_save_rut_depth(const skog_soil *soil, const char *path, skog_error *err);
+
+/* What the soil knows of one tyre that stepped on it. */
+typedef struct {
+  size_t struct_size;
+  double sinkage;               /* m: largest total sinkage under the tyre in its last step */
+  double compaction_resistance; /* N: work that sank the soil in the last step per metre rolled */
+  double compaction_work;       /* J: summed over the tyre's steps since create or reset */
+  double distance;              /* m: rolled on the soil since create or reset */
+  int elements_on_soil;         /* elements loading the soil in the last step */
+} skog_soil_tyre_info;
+#define SKOG_SOIL_TYRE_INFO_INIT {sizeof(skog_soil_tyre_info), 0, 0, 0, 0, 0}
+/* SKOG_EKEY if the tyre never stepped on this soil (info zeroed). */
+SKOG_API int skog_soil_tyre_info_get(const skog_soil *soil, const skog_tyre *tyre,
+                                     skog_soil_tyre_info *info);
+
+/* The soil's state as a whole. */
+typedef struct {
+  size_t struct_size;
+  size_t nodes_touched;   /* grid nodes with state */
+  size_t state_bytes;     /* bytes the node state occupies (tiles and their index) */
+  double rut_depth_max;   /* m: largest plastic sinkage */
+  double compaction_work; /* J: all tyres */
+} skog_soil_stats;
+#define SKOG_SOIL_STATS_INIT {sizeof(skog_soil_stats), 0, 0, 0, 0}
+SKOG_API int skog_soil_stats_get(const skog_soil *soil, skog_soil_stats *stats);
+
 #ifdef __cplusplus
 }
 #endif

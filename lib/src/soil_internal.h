@@ -1,0 +1,101 @@
+/* Private: the soil object shared by soil.c (create, free, reset, stats),
+ * soil_tiles.c (the sparse node state), soil_node.c (a node's law and its
+ * update under a loaded element), soil_file.c (sinkage queries and the
+ * saved grids) and soil_step.c (the step in series with a tyre). The model
+ * is model.md §16; docs/soil.md describes what is implemented. */
+#ifndef SK_SOIL_INTERNAL_H
+#define SK_SOIL_INTERNAL_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "skog/soil.h"
+#include "soil_params.h"
+
+/* One grid node's memory: the largest total sinkage it has carried and the
+ * plastic sinkage that stays (both below the undisturbed surface, m). An
+ * untouched node is {0, 0}. */
+typedef struct {
+  double z_max, z_p;
+} sk_soil_node;
+
+/* Nodes are stored in square tiles allocated on first touch and found by
+ * an open-addressing hash of the tile's coordinates, so that the memory is
+ * proportional to the nodes touched, never to the grid. */
+#define SK_SOIL_TILE 16 /* nodes per tile side */
+typedef struct {
+  size_t ti, tj; /* tile column and row */
+  sk_soil_node node[SK_SOIL_TILE * SK_SOIL_TILE];
+} sk_soil_tile;
+
+typedef struct {
+  sk_soil_tile **slot; /* cap entries, NULL = empty */
+  size_t cap, count;   /* cap a power of two (or 0), count tiles */
+  size_t touched;      /* nodes whose z_max has become > 0 */
+} sk_soil_tiles;
+
+/* The node (i, j), or NULL if never touched. */
+const sk_soil_node *sk_soil_tiles_find(const sk_soil_tiles *s, size_t i, size_t j);
+/* The node (i, j), its tile allocated on first touch; NULL when out of memory. */
+sk_soil_node *sk_soil_tiles_get(sk_soil_tiles *s, size_t i, size_t j);
+void sk_soil_tiles_clear(sk_soil_tiles *s);
+size_t sk_soil_tiles_bytes(const sk_soil_tiles *s);
+/* Calls fn on every touched tile (in no particular order). */
+void sk_soil_tiles_each(const sk_soil_tiles *s, void (*fn)(void *user, const sk_soil_tile *),
+                        void *user);
+
+/* A loaded node of a tyre's last step: its total sinkage then. */
+typedef struct {
+  size_t i, j;
+  double z;
+} sk_soil_load;
+
+/* What the soil keeps per tyre that stepped on it (keyed by its address). */
+typedef struct {
+  const void *tyre;
+  skog_soil_tyre_info info;
+  sk_soil_load *load; /* the nodes under its last step */
+  size_t nload, load_cap;
+} sk_soil_record;
+
+struct skog_soil {
+  skog_soil_params p;
+  const skog_terrain *base;
+  size_t nx, ny;
+  double x0, y0, dx, dy;
+  sk_soil_tiles tiles;
+  sk_soil_record *rec;
+  size_t nrec, rec_cap;
+  double work; /* J: all tyres */
+  double rut_max;
+};
+
+/* --- soil_node.c ------------------------------------------------------------ */
+
+/* The Bekker modulus k_c/b + k_phi for a contact of width b (m, > 0). */
+double sk_soil_modulus(const skog_soil *s, double b);
+
+/* The nearest node to (x, y): 1 with (*i, *j), 0 off the grid. */
+int sk_soil_nearest_node(const skog_soil *s, double x, double y, size_t *i, size_t *j);
+
+/* The law of node (i, j) for modulus K: largest sinkage, its pressure on
+ * the virgin curve of K, and the plastic sinkage z_max - p_max / k_u. */
+void sk_soil_node_law(const skog_soil *s, size_t i, size_t j, double K, double *z_max,
+                      double *p_max, double *z_p);
+
+/* A loaded element of a tyre's step with total sinkage Z at (x, y), its
+ * footprint the rectangle of half-lengths hs along the unit horizontal h
+ * and hl across it: every node inside (or the nearest, if none is) takes
+ * Z as its largest sinkage if it is larger, and the plastic sinkage that
+ * leaves; the compaction work (virgin loading, J) is added to *work and
+ * each node loaded to rec. SKOG_ENOMEM when a tile cannot be had. */
+int sk_soil_press(skog_soil *s, sk_soil_record *rec, double K, double x, double y,
+                  const double h[2], double hs, double hl, double Z, double *work);
+
+/* --- soil.c ------------------------------------------------------------------- */
+
+/* The record of tyre (created if new); NULL when out of memory. */
+sk_soil_record *sk_soil_record_of(skog_soil *s, const void *tyre);
+const sk_soil_record *sk_soil_record_find(const skog_soil *s, const void *tyre);
+
+#endif
