@@ -2,6 +2,7 @@
 #
 #   $(BUILD)/bin/geo2grid              the tool
 #   $(BUILD)/tests/test_geo2grid_core  its unit tests (cmocka; in TEST_PROGS)
+#   $(BUILD)/tests/test_geo2grid_bound surfaces that stay with the data
 #   $(BUILD)/geo2grid/g2g_synth        surveys of analytic stone fields, and
 #                                      grid errors against them (tests, bench)
 #   $(BUILD)/tracks/track*.grid        the report's P10 tracks (tracks/*.job)
@@ -20,6 +21,7 @@ G2G_OBJ     := $(patsubst $(G2G_DIR)/%.c,$(G2G_BUILD)/%.o,$(G2G_C_SRC)) \
 G2G_HDR     := $(wildcard $(G2G_DIR)/*.h)
 G2G_BIN     := $(BUILD)/bin/geo2grid
 G2G_TEST    := $(BUILD)/tests/test_geo2grid_core
+G2G_TEST_BOUND := $(BUILD)/tests/test_geo2grid_bound
 G2G_SYNTH   := $(G2G_BUILD)/g2g_synth
 # Eigen's headers as system headers: their own warnings are not ours.
 G2G_EIGEN   := $(patsubst -I%,-isystem %,$(or $(shell pkg-config --cflags eigen3 2>/dev/null),-I/usr/include/eigen3))
@@ -42,6 +44,10 @@ $(G2G_BIN): $(G2G_BUILD)/main.o $(G2G_OBJ) $(LIB_A)
 	$(CXX) $(LDFLAGS_ALL) -o $@ $(G2G_BUILD)/main.o $(G2G_OBJ) $(G2G_LIBS)
 
 $(G2G_TEST): $(G2G_BUILD)/tests/test_geo2grid_core.o $(G2G_BUILD)/tests/stone_field.o $(G2G_OBJ) $(LIB_A)
+	@mkdir -p $(@D)
+	$(CXX) $(LDFLAGS_ALL) -o $@ $(filter %.o,$^) $(G2G_LIBS) -lcmocka
+
+$(G2G_TEST_BOUND): $(G2G_BUILD)/tests/test_geo2grid_bound.o $(G2G_BUILD)/tests/stone_field.o $(G2G_OBJ) $(LIB_A)
 	@mkdir -p $(@D)
 	$(CXX) $(LDFLAGS_ALL) -o $@ $(filter %.o,$^) $(G2G_LIBS) -lcmocka
 
@@ -68,8 +74,8 @@ $(G2G_BENCH): tests/bench/bench_geo2grid.sh $(G2G_BIN) $(G2G_SYNTH)
 	printf '#!/bin/sh\nexec sh %s %s\n' $(abspath tests/bench/bench_geo2grid.sh) $(abspath $(BUILD)) > $@
 	chmod +x $@
 
-BINS        += $(G2G_BIN) $(G2G_TEST) $(G2G_SYNTH) $(G2G_TRACK_GRIDS) $(G2G_BENCH)
-TEST_PROGS  += $(G2G_TEST)
+BINS        += $(G2G_BIN) $(G2G_TEST) $(G2G_TEST_BOUND) $(G2G_SYNTH) $(G2G_TRACK_GRIDS) $(G2G_BENCH)
+TEST_PROGS  += $(G2G_TEST) $(G2G_TEST_BOUND)
 BENCH_PROGS += $(G2G_BENCH)
 
 # The fuzz targets (tests/fuzz/fuzz_geo2grid_*.c) include the readers'

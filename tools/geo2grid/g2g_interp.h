@@ -6,6 +6,8 @@
  *   g2g_topology    counter-clockwise triangles, their neighbours, and the
  *                   triangles around each vertex
  *   g2g_gradients   least-squares gradients at the vertices (Eigen)
+ *   g2g_limit_gradients  gradients scaled down where a Clough-Tocher
+ *                   patch would leave its triangle's data range
  *   g2g_rasterize   heights, slopes and friction at the grid nodes inside
  *                   the triangulation (linear or Clough-Tocher)
  *   g2g_fill        nodes outside it (nearest point of its boundary)
@@ -45,6 +47,14 @@ int g2g_delaunay(g2g_mesh *m, g2g_diag *d);
 typedef struct g2g_topology g2g_topology;
 int g2g_delaunay_tiles(g2g_mesh *m, int tiles, g2g_topology *topo, g2g_diag *d);
 
+/* The survey's spacing: the upper quartile of the lengths of m's
+ * triangles' edges (-1: out of memory). */
+double g2g_survey_spacing(const g2g_mesh *m);
+/* The default longest edge of a Delaunay triangle, in spacings. */
+#define G2G_MAX_EDGE_SPACINGS 4
+/* Drops the triangles with an edge longer than max_edge; how many. */
+size_t g2g_drop_long_triangles(g2g_mesh *m, double max_edge);
+
 /* Triangles of a mesh and how they connect. Triangles are made
  * counter-clockwise; those with (almost) no plan area are dropped. */
 struct g2g_topology {
@@ -55,6 +65,8 @@ struct g2g_topology {
   size_t *vt_start;   /* triangles around vertex v: vt_list[vt_start[v] .. vt_start[v+1]) */
   uint32_t *vt_list;
   size_t dropped;     /* triangles with no plan area */
+  unsigned char *linear; /* per triangle: 1 interpolated linearly whatever the
+                          * method (set by g2g_limit_gradients); NULL: none */
 };
 
 int g2g_topology_build(const g2g_mesh *m, g2g_topology *t, g2g_diag *d);
@@ -75,6 +87,23 @@ void g2g_needed_vertices(const g2g_mesh *m, const g2g_topology *t, size_t nx, si
                          double dy, unsigned char *need);
 
 enum { G2G_LINEAR = 0, G2G_CLOUGH_TOCHER = 1 };
+
+/* How far a Clough-Tocher patch may leave the range of its triangle's
+ * three heights, as a fraction of that range (docs/geo2grid.md). */
+#define G2G_OVERSHOOT 0.75
+
+typedef struct {
+  size_t vertices; /* vertices whose gradient was scaled down */
+  size_t limited;  /* cubic triangles with such a vertex */
+  size_t linear;   /* triangles made linear (obtuse slivers) */
+} g2g_limit_stats;
+
+/* Scales the vertex gradients down (each by the smallest factor its
+ * triangles allow) so that every Clough-Tocher patch stays within
+ * [zmin - overshoot R, zmax + overshoot R] of its triangle's heights,
+ * R = zmax - zmin; triangles that cannot are marked linear in t. */
+int g2g_limit_gradients(const g2g_mesh *m, g2g_topology *t, double overshoot, double *gx,
+                        double *gy, g2g_limit_stats *st, g2g_diag *d);
 
 /* One triangle's interpolant, ready to evaluate. */
 typedef struct {

@@ -27,10 +27,17 @@ void g2g_frame_apply(const g2g_frame *f, double e, double n, double *x, double *
 void g2g_frame_describe(const g2g_frame *f, char *buf, size_t size);
 
 enum { G2G_OUTSIDE_NEAREST = 0, G2G_OUTSIDE_REFUSE = 1 };
+enum { G2G_AUTO = 2 };
 
 typedef struct {
   double cell;        /* grid spacing, dx = dy (m) */
-  int method;         /* G2G_LINEAR or G2G_CLOUGH_TOCHER */
+  int method;         /* G2G_LINEAR, G2G_CLOUGH_TOCHER, or G2G_AUTO: linear on a
+                       * mesh's own triangles, Clough-Tocher on Delaunay's */
+  double overshoot;   /* the Clough-Tocher bound, a fraction of each triangle's
+                       * height range; 0: G2G_OVERSHOOT, < 0: none allowed,
+                       * INFINITY: unbounded (the first release's surface) */
+  double max_edge;    /* Delaunay triangles with a longer edge are dropped;
+                       * 0: G2G_MAX_EDGE_SPACINGS x the spacing, < 0: none */
   int outside;        /* G2G_OUTSIDE_* */
   double mu_default;  /* friction where none is given */
   double smooth_eps;  /* > 0: the report's smoothing */
@@ -50,6 +57,11 @@ typedef struct {
   double *gx, *gy;     /* vertex gradients (Clough-Tocher) */
   size_t points_in, duplicates;
   int triangulated;    /* 1: Delaunay here, 0: the input's own triangles */
+  int method;          /* the method used (G2G_LINEAR or G2G_CLOUGH_TOCHER) */
+  double spacing, max_edge; /* the survey's spacing; the edge limit (0: none) */
+  size_t long_dropped; /* Delaunay triangles longer than max_edge */
+  double overshoot;    /* the Clough-Tocher surface's bound, and what it took */
+  g2g_limit_stats limits;
 } g2g_result;
 
 /* Runs it all. survey: points (and triangles of mesh inputs) in survey

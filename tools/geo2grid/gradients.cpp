@@ -9,11 +9,17 @@
 // stone field of the tests the cubic's vertex gradients are three times
 // as accurate as a quadratic over the first ring (tools/geo2grid/tests).
 // A vertex with no usable neighbours gets a zero gradient.
+//
+// Weights are capped at the distance of a quarter of the median
+// neighbour's: a point surveyed a few centimetres from another (a wall's
+// top and foot, a re-shot point) would otherwise outweigh every other
+// neighbour by orders of magnitude and set a slope of hundreds.
 #include <Eigen/Dense>
 
 #include <pthread.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -39,7 +45,7 @@ void ring(const g2g_topology *t, uint32_t v, std::vector<uint32_t> &out, std::ve
 // 3: a^3, a^2 b, a b^2, b^3); false if the neighbours do not fix it.
 template <int N>
 bool fit_degree(const g2g_mesh *m, uint32_t v, const std::vector<uint32_t> &nb, double s,
-                double *gx, double *gy) {
+                double d2min, double *gx, double *gy) {
   typedef Eigen::Matrix<double, N, N> Mat;
   typedef Eigen::Matrix<double, N, 1> Vec;
   if (nb.size() < size_t(N)) return false;
@@ -50,7 +56,8 @@ bool fit_degree(const g2g_mesh *m, uint32_t v, const std::vector<uint32_t> &nb, 
     double a = (m->pts[u].x - p0.x) / s, b = (m->pts[u].y - p0.y) / s;
     double d2 = a * a + b * b;
     if (!(d2 > 0)) continue;
-    double w = 1 / (d2 * d2);
+    double dw = d2 > d2min ? d2 : d2min;
+    double w = 1 / (dw * dw);
     double mono[9] = {a, b, a * a, a * b, b * b, a * a * a, a * a * b, a * b * b, b * b * b};
     Vec row;
     for (int k = 0; k < N; k++) row(k) = mono[k];
@@ -69,17 +76,22 @@ bool fit_degree(const g2g_mesh *m, uint32_t v, const std::vector<uint32_t> &nb, 
   return true;
 }
 
-bool fit(const g2g_mesh *m, uint32_t v, const std::vector<uint32_t> &nb, double *gx, double *gy) {
+bool fit(const g2g_mesh *m, uint32_t v, const std::vector<uint32_t> &nb, std::vector<double> &dist2,
+         double *gx, double *gy) {
   const g2g_point &p0 = m->pts[v];
   double s2 = 0;
+  dist2.clear();
   for (uint32_t u : nb) {
     double dx = m->pts[u].x - p0.x, dy = m->pts[u].y - p0.y;
     s2 += dx * dx + dy * dy;
+    dist2.push_back(dx * dx + dy * dy);
   }
   if (nb.empty() || !(s2 > 0)) return false;
   double s = std::sqrt(s2 / double(nb.size()));  // scale: the fit sees O(1) numbers
-  return fit_degree<9>(m, v, nb, s, gx, gy) || fit_degree<5>(m, v, nb, s, gx, gy) ||
-         fit_degree<2>(m, v, nb, s, gx, gy);
+  std::nth_element(dist2.begin(), dist2.begin() + dist2.size() / 2, dist2.end());
+  double d2min = dist2[dist2.size() / 2] / (16 * s * s);  // (median / 4)^2, scaled
+  return fit_degree<9>(m, v, nb, s, d2min, gx, gy) || fit_degree<5>(m, v, nb, s, d2min, gx, gy) ||
+         fit_degree<2>(m, v, nb, s, d2min, gx, gy);
 }
 
 }  // namespace
@@ -99,7 +111,9 @@ void *run(void *arg) {
   job *j = static_cast<job *>(arg);
   try {
     std::vector<uint32_t> nb, mark(j->t->nverts, UINT32_MAX);
+    std::vector<double> dist2;
     nb.reserve(64);
+    dist2.reserve(64);
     for (size_t v = j->begin; v < j->end; v++) {
       j->gx[v] = j->gy[v] = 0;
       if (j->t->vt_start[v] == j->t->vt_start[v + 1] || (j->need && !j->need[v])) continue;
@@ -109,7 +123,7 @@ void *run(void *arg) {
       ring(j->t, vv, nb, mark, vv);
       size_t first = nb.size();
       for (size_t k = 0; k < first; k++) ring(j->t, nb[k], nb, mark, vv);
-      if (!fit(j->m, vv, nb, &j->gx[v], &j->gy[v])) j->gx[v] = j->gy[v] = 0;
+      if (!fit(j->m, vv, nb, dist2, &j->gx[v], &j->gy[v])) j->gx[v] = j->gy[v] = 0;
     }
   } catch (...) {
     j->failed = true;

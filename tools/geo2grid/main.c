@@ -45,7 +45,14 @@ static const char usage[] =
     "\n"
     "Grid:\n"
     "  --cell M               node spacing in metres (0.02)\n"
-    "  --interp cubic|linear  Clough-Tocher C1 patches (default) or linear triangles\n"
+    "  --interp cubic|linear  Clough-Tocher C1 patches, bounded by each triangle's\n"
+    "                         data (the default for surveys), or linear triangles (the\n"
+    "                         default for meshes: OBJ, ADAMS, OpenCRG, grids)\n"
+    "  --overshoot F          how far a cubic patch may leave its triangle's height\n"
+    "                         range, as a fraction of it (0.75; 0: not at all)\n"
+    "  --max-edge M|none      drop Delaunay triangles with an edge longer than M metres\n"
+    "                         (default: 4 times the survey's spacing); their area is\n"
+    "                         outside the survey\n"
     "  --smooth EPS[,PASSES]  the report's epsilon smoothing (Fig. 32), EPS in [0, 1)\n"
     "  --outside nearest|refuse\n"
     "                         nodes outside the survey: the nearest boundary point's\n"
@@ -227,7 +234,7 @@ static int parse_units(cli *c, const char *arg) {
  * --help or --version). */
 static int parse(cli *c, int argc, char **argv, g2g_diag *d) {
   c->opt.cell = 0.02;
-  c->opt.method = G2G_CLOUGH_TOCHER;
+  c->opt.method = G2G_AUTO;
   c->opt.mu_default = 0.8;
   c->progress = -1;
   c->inputs = calloc((size_t)argc, sizeof *c->inputs);
@@ -274,7 +281,7 @@ static int parse(cli *c, int argc, char **argv, g2g_diag *d) {
     static const char *valued[] = {"-o", "--output", "--adams", "--crg", "--esri", "--png",
                                    "--cell", "--interp", "--smooth", "--outside", "--axis",
                                    "--origin", "--crop", "--format", "--units", "--friction",
-                                   "--friction-table", "--mu", "--obj-up", NULL};
+                                   "--friction-table", "--mu", "--obj-up", "--max-edge", "--overshoot", NULL};
     int known = 0;
     for (int v = 0; valued[v]; v++) known |= !strcmp(name, valued[v]);
     if (!known) return fail("unknown option %s (geo2grid --help lists them)", a);
@@ -293,6 +300,13 @@ static int parse(cli *c, int argc, char **argv, g2g_diag *d) {
     } else if (!strcmp(name, "--mu")) {
       if (numbers(val, num, 1) != 1 || !(num[0] >= 0)) return fail("--mu: '%s' is not a friction value >= 0", val);
       c->opt.mu_default = num[0];
+    } else if (!strcmp(name, "--overshoot")) {
+      if (numbers(val, num, 1) != 1 || !(num[0] >= 0 && num[0] <= 10)) return fail("--overshoot: '%s' is not a fraction from 0 to 10", val);
+      c->opt.overshoot = num[0] > 0 ? num[0] : -1;
+    } else if (!strcmp(name, "--max-edge")) {
+      if (!strcmp(val, "none")) c->opt.max_edge = -1;
+      else if (numbers(val, num, 1) != 1 || !(num[0] > 0)) return fail("--max-edge: '%s' is not a positive length or none", val);
+      else c->opt.max_edge = num[0];
     } else if (!strcmp(name, "--interp")) {
       if (!strcmp(val, "cubic") || !strcmp(val, "clough-tocher")) c->opt.method = G2G_CLOUGH_TOCHER;
       else if (!strcmp(val, "linear")) c->opt.method = G2G_LINEAR;

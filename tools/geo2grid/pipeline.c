@@ -14,6 +14,9 @@
  * precision, far above the rounding of coordinates of millions of metres). */
 #define G2G_SAME_POINT 1e-6
 
+#define G2G_STR2(x) #x
+#define G2G_STR(x) G2G_STR2(x)
+
 #include <time.h>
 
 /* G2G_TIMINGS in the environment: each stage's start on stderr, in
@@ -51,6 +54,24 @@ void g2g_result_free(g2g_result *r) {
   free(r->gx);
   free(r->gy);
   memset(r, 0, sizeof *r);
+}
+
+/* The edge limit on Delaunay's triangles (the connectivity handed over
+ * by the tiles is rebuilt when some go). */
+static int drop_long(g2g_mesh *m, const g2g_options *o, g2g_result *r, g2g_diag *d) {
+  if (o->max_edge < 0) return 0;
+  r->spacing = g2g_survey_spacing(m);
+  if (r->spacing < 0) return g2g_fail(d, "out of memory");
+  r->max_edge = o->max_edge > 0 ? o->max_edge : G2G_MAX_EDGE_SPACINGS * r->spacing;
+  if (!(r->max_edge > 0)) {
+    r->max_edge = 0;
+    return 0;
+  }
+  r->long_dropped = g2g_drop_long_triangles(m, r->max_edge);
+  if (r->long_dropped && r->topo.ntri) g2g_topology_free(&r->topo);
+  if (!m->ntri)
+    return g2g_fail(d, "every triangle has an edge longer than --max-edge %g m", r->max_edge);
+  return 0;
 }
 
 int g2g_run(g2g_mesh *survey, const g2g_options *o, g2g_result *r, g2g_diag *d) {
@@ -103,14 +124,16 @@ int g2g_run(g2g_mesh *survey, const g2g_options *o, g2g_result *r, g2g_diag *d) 
     stage(o, "triangulating (Qhull)");
     m->ntri = 0;
     if (g2g_delaunay_tiles(m, -1, &r->topo, d) < 0) return -1;
+    if (drop_long(m, o, r, d)) return -1;
   }
+  r->method = o->method == G2G_AUTO ? (r->triangulated ? G2G_CLOUGH_TOCHER : G2G_LINEAR) : o->method;
   stage(o, "connecting triangles");
   if (!r->topo.ntri && g2g_topology_build(m, &r->topo, d)) return -1;
   if (r->topo.dropped)
     g2g_warn(d, "%zu triangles with no plan area (vertical or degenerate) were left out",
              r->topo.dropped);
   if (!r->topo.ntri) return g2g_fail(d, "no triangle has a plan area");
-  if (o->method == G2G_CLOUGH_TOCHER) {
+  if (r->method == G2G_CLOUGH_TOCHER) {
     stage(o, "estimating gradients");
     r->gx = malloc(m->npts * sizeof *r->gx);
     r->gy = malloc(m->npts * sizeof *r->gy);
@@ -125,10 +148,15 @@ int g2g_run(g2g_mesh *survey, const g2g_options *o, g2g_result *r, g2g_diag *d) 
     int rc = g2g_gradients(m, &r->topo, need, r->gx, r->gy, d);
     free(need);
     if (rc) return -1;
+    stage(o, "bounding the surface");
+    r->overshoot = o->overshoot > 0 ? o->overshoot : o->overshoot < 0 ? 0 : G2G_OVERSHOOT;
+    if (!isinf(r->overshoot) &&
+        g2g_limit_gradients(m, &r->topo, r->overshoot, r->gx, r->gy, &r->limits, d))
+      return -1;
   }
   if (g2g_grid_alloc(&r->grid, nx, ny, o->cell, o->cell, d)) return -1;
   stage(o, "interpolating");
-  if (g2g_rasterize(m, &r->topo, r->gx, r->gy, o->method, o->mu_default, &r->grid, o->progress,
+  if (g2g_rasterize(m, &r->topo, r->gx, r->gy, r->method, o->mu_default, &r->grid, o->progress,
                     o->user, d))
     return -1;
   if (r->grid.outside) {
@@ -138,7 +166,7 @@ int g2g_run(g2g_mesh *survey, const g2g_options *o, g2g_result *r, g2g_diag *d) 
                       "it, or --outside nearest to fill them",
                       r->grid.outside, nx * ny);
     stage(o, "filling nodes outside the survey");
-    if (g2g_fill(m, &r->topo, r->gx, r->gy, o->method, o->mu_default, &r->grid, d)) return -1;
+    if (g2g_fill(m, &r->topo, r->gx, r->gy, r->method, o->mu_default, &r->grid, d)) return -1;
   }
   if (o->smooth_eps > 0 && o->smooth_passes > 0 &&
       g2g_smooth(&r->grid, o->smooth_eps, o->smooth_passes, d))
@@ -151,9 +179,26 @@ char *g2g_provenance(const g2g_result *r, const g2g_options *o, const char *inpu
                      const char *codes) {
   char frame[512];
   g2g_frame_describe(&o->frame, frame, sizeof frame);
-  const char *method = o->method == G2G_CLOUGH_TOCHER
-                           ? "Clough-Tocher (C1 cubic; vertex gradients by least squares)"
-                           : "linear on triangles";
+  char method[256];
+  if (r->method == G2G_CLOUGH_TOCHER)
+    snprintf(method, sizeof method,
+             "Clough-Tocher (C1 cubic; vertex gradients by least squares), within %g of each "
+             "triangle's height range beyond it; gradients limited at %zu vertices (%zu "
+             "triangles), %zu slivers linear",
+             r->overshoot, r->limits.vertices, r->limits.limited, r->limits.linear);
+  else
+    snprintf(method, sizeof method, "linear on triangles%s",
+             o->method == G2G_AUTO ? " (a mesh's own facets: the default)" : "");
+  char tris[256];
+  if (!r->triangulated)
+    snprintf(tris, sizeof tris, "the input's own");
+  else if (r->max_edge > 0)
+    snprintf(tris, sizeof tris,
+             "Delaunay, Qhull; %zu with an edge over %.6g m dropped (%s; survey spacing %.6g m)",
+             r->long_dropped, r->max_edge, o->max_edge > 0 ? "--max-edge" : "the default, "
+             G2G_STR(G2G_MAX_EDGE_SPACINGS) " spacings", r->spacing);
+  else
+    snprintf(tris, sizeof tris, "Delaunay, Qhull; no edge limit");
   char smooth[96] = "none";
   if (o->smooth_eps > 0 && o->smooth_passes > 0)
     snprintf(smooth, sizeof smooth, "epsilon %g, %d pass%s (report Fig. 32, normalised)",
@@ -172,14 +217,14 @@ char *g2g_provenance(const g2g_result *r, const g2g_options *o, const char *inpu
   const char *out_rule = r->grid.outside ? ", filled from the nearest boundary point" : "";
   size_t used = r->mesh.npts;
   int n = snprintf(NULL, 0, fmt, inputs, r->points_in, r->duplicates, used, r->topo.ntri,
-                   r->triangulated ? "Delaunay, Qhull" : "the input's own", method, frame,
+                   tris, method, frame,
                    r->grid.nx, r->grid.ny, o->cell, r->x0, r->y0, r->grid.outside, out_rule, smooth,
                    o->mu_default, *codes ? "; point codes " : "", codes);
   if (n < 0) return NULL;
   char *s = malloc((size_t)n + 1);
   if (s)
     snprintf(s, (size_t)n + 1, fmt, inputs, r->points_in, r->duplicates, used, r->topo.ntri,
-             r->triangulated ? "Delaunay, Qhull" : "the input's own", method, frame, r->grid.nx,
+             tris, method, frame, r->grid.nx,
              r->grid.ny, o->cell, r->x0, r->y0, r->grid.outside, out_rule, smooth, o->mu_default,
              *codes ? "; point codes " : "", codes);
   return s;

@@ -62,7 +62,8 @@ int g2g_triangle_patch(const g2g_mesh *m, const g2g_topology *t, const double *g
     g[c][0] = gx ? gx[k] : 0;
     g[c][1] = gy ? gy[k] : 0;
   }
-  return g2g_patch_init(p, v, f, g, method == G2G_CLOUGH_TOCHER);
+  int cubic = method == G2G_CLOUGH_TOCHER && !(t->linear && t->linear[tri]);
+  return g2g_patch_init(p, v, f, g, cubic);
 }
 
 double g2g_triangle_mu(const g2g_mesh *m, const g2g_topology *t, size_t tri, const double b[3],

@@ -14,6 +14,7 @@ void g2g_topology_free(g2g_topology *t) {
   free(t->nbr);
   free(t->vt_start);
   free(t->vt_list);
+  free(t->linear);
   memset(t, 0, sizeof *t);
 }
 

@@ -317,6 +317,9 @@ static void test_stone_field_errors(void **state) {
   assert_int_equal(ct.over_bound_z, 0);
   assert_int_equal(ct.over_bound_g, 0);
   assert_true(ct.rms_z < 0.5 * lin.rms_z);
+  /* The bound on the surface (issue 11) costs no accuracy: the first
+   * release's unbounded surface had 1.06 mm. */
+  assert_true(ct.rms_z <= 1.06e-3);
   assert_true(ct.rms_g < 0.5 * lin.rms_g);
   assert_true(ct.max_z < lin.max_z);
   assert_true(ct.max_g < lin.max_g);
