@@ -13,14 +13,16 @@
  * triangle's circumcentre lies in the tile and its circumcircle (within
  * the survey's box) lies inside what the tile triangulated: then no point
  * of the whole survey is inside the circle, so the triangle is Delaunay
- * for the whole survey, and every triangle is kept by exactly one tile. A
- * tile with triangles it cannot certify is redone with a doubled margin.
+ * for the whole survey, and every triangle is kept by exactly one tile
+ * (a sliver whose circumcentre lies far from it, by the nearest tile
+ * that sees its vertices). A
+ * triangle whose circle reaches beyond the run is certified by searching
+ * the points of the tiles it covers that the run did not see; a tile with
+ * a triangle that fails is redone with a doubled margin.
  * The union is checked (its area is the convex hull's and its boundary is
  * the hull's perimeter, so there is no gap and no overlap); if anything is
- * off, the whole survey goes to one Qhull run instead. That happens when
- * the hull has edges much longer than the points' spacing (a survey that
- * did not walk its own edges: the slivers along them have circumcircles
- * reaching across many tiles), and costs time, not correctness. */
+ * off, the whole survey goes to one Qhull run instead, which costs time,
+ * not correctness. */
 #include <math.h>
 #include <pthread.h>
 #include <stdio.h>
@@ -35,6 +37,7 @@
 #define TILE_POINTS 3000
 #define TILED_FROM 40000 /* below this one Qhull run is as fast */
 #define MAX_THREADS 8
+#define HULL_BAND 4 /* the hull band's width, in first margins */
 
 /* A growing list of triangles (global vertex ids). */
 typedef struct {
@@ -134,6 +137,7 @@ typedef struct {
   double margin0;
   tri_list *result; /* one per tile */
   int *failed;      /* per tile: could not be certified */
+  unsigned char *band; /* per tile: it met a triangle for the hull band */
   size_t next;      /* the next tile to do */
   pthread_mutex_t lock;
   char err[256];
@@ -144,6 +148,7 @@ typedef struct {
   const tiling *w;
   size_t tile, ti, tj;
   double lx, hx, ly, hy; /* what this run triangulated (open sides: the box's) */
+  int band;              /* it met a triangle for the hull band's run */
 } tile_run;
 
 static size_t tile_of(const tiling *w, double v, double o, double size, size_t n) {
@@ -152,22 +157,52 @@ static size_t tile_of(const tiling *w, double v, double o, double size, size_t n
   return f < 0 ? 0 : f >= (double)n ? n - 1 : (size_t)f;
 }
 
-/* The circumcircle of triangle v, certified against the run's region. */
-static int tile_keep(void *user, const uint32_t v[3]) {
-  const tile_run *r = user;
-  const tiling *w = r->w;
+/* The tile that keeps a triangle, along one axis: the one holding its
+ * circumcentre o, so that the triangles of cocircular points (a regular
+ * grid's cells) go together. But the circumcentre of a sliver along the
+ * hull lies far from its vertices, often beyond the box, and that tile
+ * may never triangulate them; then the tile nearest to it among those
+ * whose first run (tile and margin0) holds the vertices [v0, v1]. When no
+ * tile's does (the vertices are further apart than a tile and two
+ * margins), SIZE_MAX: the hull band's run keeps it (band_keep). */
+static size_t owner(const tiling *w, double o, double v0, double v1, double origin, double size,
+                    size_t n) {
+  size_t c = tile_of(w, o, origin, size, n);
+  size_t lo = tile_of(w, v1 - w->margin0, origin, size, n);
+  size_t hi = tile_of(w, v0 + w->margin0, origin, size, n);
+  if (lo > hi) return SIZE_MAX;
+  return c < lo ? lo : c > hi ? hi : c;
+}
+
+/* A triangle's circumcircle, and the tiles' verdict on it. */
+typedef struct {
+  double ox, oy, rad;            /* centre and radius */
+  double xlo, xhi, ylo, yhi;     /* the box of its part within the survey's box */
+  int inside_box;                /* 0: it misses the box */
+  size_t oi, oj;                 /* the owner tile (SIZE_MAX: the band's) */
+} circle;
+
+/* 0 if the triangle has no area (the mesh drops it anyway). */
+static int circle_of(const tiling *w, const uint32_t v[3], circle *k) {
   const g2g_point *a = &w->m->pts[v[0]], *b = &w->m->pts[v[1]], *c = &w->m->pts[v[2]];
   double bx = b->x - a->x, by = b->y - a->y, cx = c->x - a->x, cy = c->y - a->y;
   double det = 2 * (bx * cy - by * cx);
   double scale = fabs(bx) + fabs(by) + fabs(cx) + fabs(cy);
-  if (!(fabs(det) > 1e-12 * scale * scale)) return 0; /* no area: the mesh drops it anyway */
+  if (!(fabs(det) > 1e-12 * scale * scale)) return 0;
   double b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
   double ux = (cy * b2 - by * c2) / det, uy = (bx * c2 - cx * b2) / det;
   double ox = a->x + ux, oy = a->y + uy, rad = hypot(ux, uy) * (1 + 1e-9);
-  if (tile_of(w, ox, w->x0, w->tw, w->tx) != r->ti || tile_of(w, oy, w->y0, w->th, w->ty) != r->tj)
-    return 0; /* another tile's */
+  k->ox = ox;
+  k->oy = oy;
+  k->rad = hypot(ux, uy);
+  double vx0 = fmin(a->x, fmin(b->x, c->x)), vx1 = fmax(a->x, fmax(b->x, c->x));
+  double vy0 = fmin(a->y, fmin(b->y, c->y)), vy1 = fmax(a->y, fmax(b->y, c->y));
+  k->oi = owner(w, ox, vx0, vx1, w->x0, w->tw, w->tx);
+  k->oj = owner(w, oy, vy0, vy1, w->y0, w->th, w->ty);
+  if (k->oi == SIZE_MAX || k->oj == SIZE_MAX) k->oi = k->oj = SIZE_MAX;
   /* The circle within the survey's box (no point lies outside it): its
    * extent across from the band it covers up and down, and back. */
+  k->inside_box = 0;
   double ylo = fmax(oy - rad, w->y0), yhi = fmin(oy + rad, w->y1);
   if (ylo > yhi) return 1;
   double dy = oy < ylo ? ylo - oy : oy > yhi ? oy - yhi : 0;
@@ -176,9 +211,73 @@ static int tile_keep(void *user, const uint32_t v[3]) {
   if (xlo > xhi) return 1;
   double dx = ox < xlo ? xlo - ox : ox > xhi ? ox - xhi : 0;
   double hh = sqrt(fmax(rad * rad - dx * dx, 0));
-  ylo = fmax(oy - hh, w->y0);
-  yhi = fmin(oy + hh, w->y1);
-  return xlo >= r->lx && xhi <= r->hx && ylo >= r->ly && yhi <= r->hy ? 1 : -1;
+  k->xlo = xlo;
+  k->xhi = xhi;
+  k->ylo = fmax(oy - hh, w->y0);
+  k->yhi = fmin(oy + hh, w->y1);
+  k->inside_box = 1;
+  return 1;
+}
+
+/* No point that the run did not see lies strictly inside the circle
+ * (centre ox, oy, radius rad; [xlo, xhi] x [ylo, yhi] holds its part
+ * within the survey's box). The circles that reach beyond a run are
+ * those of the slivers along a hull with edges much longer than the
+ * spacing (a survey whose edges were not walked): big, but their part
+ * inside the box is a thin lens, whose few tiles are searched here
+ * rather than the whole survey triangulated at once. */
+static int circle_is_empty(const tiling *w, const circle *k, const tile_run *r,
+                           const unsigned char *seen) {
+  size_t i0 = tile_of(w, k->xlo, w->x0, w->tw, w->tx), i1 = tile_of(w, k->xhi, w->x0, w->tw, w->tx);
+  size_t j0 = tile_of(w, k->ylo, w->y0, w->th, w->ty), j1 = tile_of(w, k->yhi, w->y0, w->th, w->ty);
+  double r2 = k->rad * k->rad * (1 - 1e-12); /* on the circle (cocircular) is not inside */
+  for (size_t j = j0; j <= j1; j++)
+    for (size_t i = i0; i <= i1; i++) {
+      size_t t = j * w->tx + i;
+      /* A tile's cell is wholly outside the circle: none of its points. */
+      double cx0 = w->x0 + (double)i * w->tw, cy0 = w->y0 + (double)j * w->th;
+      double ddx = fmax(fmax(cx0 - k->ox, k->ox - (cx0 + w->tw)), 0);
+      double ddy = fmax(fmax(cy0 - k->oy, k->oy - (cy0 + w->th)), 0);
+      if (ddx * ddx + ddy * ddy >= r2) continue;
+      for (size_t s = w->start[t]; s < w->start[t + 1]; s++) {
+        const g2g_point *p = &w->m->pts[w->list[s]];
+        if (r ? p->x >= r->lx && p->x <= r->hx && p->y >= r->ly && p->y <= r->hy
+              : seen[w->list[s]])
+          continue; /* the run had it */
+        double dx = p->x - k->ox, dy = p->y - k->oy;
+        if (dx * dx + dy * dy < r2) return 0;
+      }
+    }
+  return 1;
+}
+
+/* The circumcircle of triangle v, certified against the run's region. */
+static int tile_keep(void *user, const uint32_t v[3]) {
+  tile_run *r = user;
+  circle k;
+  if (!circle_of(r->w, v, &k)) return 0; /* no area: the mesh drops it anyway */
+  if (k.oi == SIZE_MAX) {
+    r->band = 1;
+    return 0;
+  }
+  if (k.oi != r->ti || k.oj != r->tj) return 0; /* another tile's */
+  if (!k.inside_box || (k.xlo >= r->lx && k.xhi <= r->hx && k.ylo >= r->ly && k.yhi <= r->hy))
+    return 1;
+  return circle_is_empty(r->w, &k, r, NULL) ? 1 : -1;
+}
+
+/* The hull band's run keeps the triangles no tile can (their vertices
+ * too far apart), when no point it did not see is in their circle. */
+typedef struct {
+  const tiling *w;
+  const unsigned char *in_band;
+} band_run;
+
+static int band_keep(void *user, const uint32_t v[3]) {
+  const band_run *b = user;
+  circle k;
+  if (!circle_of(b->w, v, &k) || k.oi != SIZE_MAX) return 0;
+  return !k.inside_box || circle_is_empty(b->w, &k, NULL, b->in_band);
 }
 
 /* Triangulates one tile, widening the margin until every triangle it owns
@@ -189,6 +288,7 @@ static int do_tile(tiling *w, size_t t, char *err, size_t errsize) {
   r.tile = t;
   r.ti = t % w->tx;
   r.tj = t / w->tx;
+  r.band = 0;
   double margin = w->margin0;
   for (int attempt = 0; attempt < 8; attempt++, margin *= 2) {
     r.lx = r.ti == 0 ? -INFINITY : w->x0 + (double)r.ti * w->tw - margin;
@@ -224,7 +324,10 @@ static int do_tile(tiling *w, size_t t, char *err, size_t errsize) {
                     : attempt < 7 ? 1 : 0;
     free(xy);
     free(id);
-    if (rc <= 0) return rc;
+    if (rc <= 0) {
+      w->band[t] = (unsigned char)r.band; /* this tile's own slot: no lock */
+      return rc;
+    }
   }
   return 1;
 }
@@ -260,16 +363,47 @@ static int cmp_xy(const void *pa, const void *pb) {
   return (a->y > b->y) - (a->y < b->y);
 }
 
-/* Area and perimeter of the convex hull (Andrew's monotone chain). */
-static int hull_measure(const g2g_mesh *m, double *area, double *perimeter) {
-  size_t n = m->npts, k = 0;
-  g2g_point *p = malloc(n * sizeof *p), *h = malloc(2 * n * sizeof *h);
-  if (!p || !h) {
-    free(p);
-    free(h);
-    return -1;
+/* The convex hull, counter-clockwise and closed (h[k-1] == h[0]), or
+ * NULL when out of memory. Points inside the octagon of the extremes in
+ * eight directions cannot be on the hull (Akl and Toussaint), so only the
+ * few outside it are sorted (Andrew's monotone chain): no copy of the
+ * survey, whatever its size. */
+static g2g_point *hull_of(const g2g_mesh *m, size_t *count) {
+  static const double dir[8][2] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}};
+  size_t ext[8] = {0};
+  for (size_t i = 1; i < m->npts; i++)
+    for (int k = 0; k < 8; k++) {
+      const g2g_point *p = &m->pts[i], *e = &m->pts[ext[k]];
+      if (dir[k][0] * p->x + dir[k][1] * p->y > dir[k][0] * e->x + dir[k][1] * e->y) ext[k] = i;
+    }
+  size_t n = 0, cap = 64;
+  g2g_point *p = malloc(cap * sizeof *p);
+  if (!p) return NULL;
+  for (size_t i = 0; i < m->npts; i++) {
+    int inside = 1;
+    for (int k = 0; k < 8 && inside; k++) {
+      const g2g_point *a = &m->pts[ext[k]], *b = &m->pts[ext[(k + 1) % 8]];
+      if (a->x == b->x && a->y == b->y) continue;
+      inside = cross3(a, b, &m->pts[i]) > 0;
+    }
+    if (inside) continue;
+    if (n == cap) {
+      void *q = realloc(p, 2 * cap * sizeof *p);
+      if (!q) {
+        free(p);
+        return NULL;
+      }
+      p = q;
+      cap *= 2;
+    }
+    p[n++] = m->pts[i];
   }
-  memcpy(p, m->pts, n * sizeof *p);
+  g2g_point *h = malloc((2 * n + 1) * sizeof *h);
+  if (!h) {
+    free(p);
+    return NULL;
+  }
+  size_t k = 0;
   qsort(p, n, sizeof *p, cmp_xy);
   for (size_t i = 0; i < n; i++) {
     while (k >= 2 && cross3(&h[k - 2], &h[k - 1], &p[i]) <= 0) k--;
@@ -279,6 +413,16 @@ static int hull_measure(const g2g_mesh *m, double *area, double *perimeter) {
     while (k >= t && cross3(&h[k - 2], &h[k - 1], &p[i]) <= 0) k--;
     h[k++] = p[i];
   }
+  free(p);
+  *count = k;
+  return h;
+}
+
+/* Area and perimeter of the convex hull. */
+static int hull_measure(const g2g_mesh *m, double *area, double *perimeter) {
+  size_t k;
+  g2g_point *h = hull_of(m, &k);
+  if (!h) return -1;
   double a = 0, per = 0;
   for (size_t i = 0; i + 1 < k; i++) {
     a += h[i].x * h[i + 1].y - h[i + 1].x * h[i].y;
@@ -286,9 +430,57 @@ static int hull_measure(const g2g_mesh *m, double *area, double *perimeter) {
   }
   *area = 0.5 * a;
   *perimeter = per;
-  free(p);
   free(h);
   return 0;
+}
+
+/* The hull band: the points within width of the hull's edges, in one
+ * Qhull run, for the triangles whose vertices are too far apart for any
+ * tile (the slivers along a hull whose edges are much longer than the
+ * spacing). Its triangles are added to out. 0, 1 if the run could not be
+ * made (the union's check then fails), -1 on failure. */
+static int hull_band(const tiling *w, double width, tri_list *out, char *err, size_t errsize) {
+  const g2g_mesh *m = w->m;
+  size_t k, n = 0;
+  g2g_point *h = hull_of(m, &k);
+  unsigned char *in_band = calloc(m->npts ? m->npts : 1, 1);
+  if (!h || !in_band) {
+    free(h);
+    free(in_band);
+    snprintf(err, errsize, "out of memory for the triangulation");
+    return -1;
+  }
+  for (size_t i = 0; i < m->npts; i++) {
+    const g2g_point *p = &m->pts[i];
+    for (size_t e = 0; e + 1 < k && !in_band[i]; e++) {
+      double ex = h[e + 1].x - h[e].x, ey = h[e + 1].y - h[e].y, l = hypot(ex, ey);
+      /* inside the hull: the distance to an edge's line is its cross / l */
+      in_band[i] = l > 0 && ((p->y - h[e].y) * ex - (p->x - h[e].x) * ey) <= width * l;
+    }
+    n += in_band[i];
+  }
+  free(h);
+  coordT *xy = malloc((n ? n : 1) * 2 * sizeof *xy);
+  uint32_t *id = malloc((n ? n : 1) * sizeof *id);
+  int rc = 1;
+  if (!xy || !id) {
+    snprintf(err, errsize, "out of memory for the triangulation");
+    rc = -1;
+  } else if (n >= 3) {
+    size_t j = 0;
+    for (size_t i = 0; i < m->npts; i++)
+      if (in_band[i]) {
+        xy[2 * j] = m->pts[i].x;
+        xy[2 * j + 1] = m->pts[i].y;
+        id[j++] = (uint32_t)i;
+      }
+    band_run b = {w, in_band};
+    rc = qhull_run(xy, id, n, band_keep, &b, out, err, errsize);
+  }
+  free(xy);
+  free(id);
+  free(in_band);
+  return rc;
 }
 
 /* The union of the tiles is a triangulation of the hull: same area, and
@@ -319,6 +511,7 @@ static int union_is_whole(const g2g_mesh *m, g2g_topology *keep, g2g_diag *d) {
 }
 
 static int tiled(g2g_mesh *m, g2g_topology *topo, g2g_diag *d) {
+  tri_list band = {0};
   tiling w;
   memset(&w, 0, sizeof w);
   w.m = m;
@@ -350,8 +543,9 @@ static int tiled(g2g_mesh *m, g2g_topology *topo, g2g_diag *d) {
   w.list = malloc(m->npts * sizeof *w.list);
   w.result = calloc(nt, sizeof *w.result);
   w.failed = calloc(nt, sizeof *w.failed);
+  w.band = calloc(nt, 1);
   int rc = -1;
-  if (!w.start || !w.list || !w.result || !w.failed) {
+  if (!w.start || !w.list || !w.result || !w.failed || !w.band) {
     g2g_fail(d, "out of memory for the triangulation");
     goto done;
   }
@@ -379,9 +573,27 @@ static int tiled(g2g_mesh *m, g2g_topology *topo, g2g_diag *d) {
     goto done;
   }
   rc = 1;
-  for (size_t t = 0; t < nt; t++)
+  int need_band = 0;
+  for (size_t t = 0; t < nt; t++) {
     if (w.failed[t]) goto done; /* uncertified: one run for all */
+    need_band |= w.band[t];
+  }
+  if (need_band) {
+    char err[256];
+    int b = hull_band(&w, HULL_BAND * w.margin0, &band, err, sizeof err);
+    if (b < 0) {
+      g2g_fail(d, "%s", err);
+      rc = -1;
+      goto done;
+    }
+  }
   m->ntri = 0;
+  for (size_t k = 0; k < band.n; k++)
+    if (g2g_mesh_add_tri(m, band.t[k][0], band.t[k][1], band.t[k][2], -1)) {
+      g2g_fail(d, "out of memory for the triangulation");
+      rc = -1;
+      goto done;
+    }
   for (size_t t = 0; t < nt; t++)
     for (size_t k = 0; k < w.result[t].n; k++)
       if (g2g_mesh_add_tri(m, w.result[t].t[k][0], w.result[t].t[k][1], w.result[t].t[k][2], -1)) {
@@ -395,6 +607,8 @@ done:
     for (size_t t = 0; t < nt; t++) free(w.result[t].t);
   free(w.result);
   free(w.failed);
+  free(w.band);
+  free(band.t);
   free(w.start);
   free(w.list);
   return rc;

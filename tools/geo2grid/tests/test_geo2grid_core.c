@@ -210,7 +210,7 @@ static void test_tiled_delaunay_is_global(void **state) {
     g2g_diag d = {.quiet = 1};
     int tiled = g2g_delaunay_tiles(&a, 1, NULL, &d);
     if (kind < 2) assert_int_equal(tiled, 0); /* 0: the tiles fitted together */
-    else assert_true(tiled == 0 || tiled == 1);
+    else assert_int_equal(tiled, 0); /* also without points on the box: the lenses searched */
     assert_int_equal(g2g_delaunay_tiles(&b, 0, NULL, &d), 0);
     assert_int_equal(a.ntri, b.ntri);
     uint32_t (*ta)[3] = canonical(&a), (*tb)[3] = canonical(&b);
