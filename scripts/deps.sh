@@ -5,7 +5,8 @@ set -eu
 
 # The table of docs/architecture (shared/design/architecture.md), plus the
 # tools that the build and tests run: clang and its runtime for libFuzzer,
-# abigail-tools for make checkabi, gnuplot for plots, pkg-config.
+# abigail-tools for make checkabi, gnuplot for plots, pkg-config; GNU
+# parallel, Slurm and munge for skog-sweep's engines.
 PACKAGES="build-essential pkg-config
   libccd-dev
   libode-dev
@@ -17,7 +18,8 @@ PACKAGES="build-essential pkg-config
   libcmocka-dev
   abigail-tools
   clang libclang-rt-14-dev
-  gnuplot-nox gdal-bin"
+  gnuplot-nox gdal-bin
+  parallel slurm-wlm munge"
 
 missing=""
 for p in $PACKAGES; do
