@@ -37,7 +37,7 @@ class Sweep:
         if stem.endswith(".sweep"):
             stem = stem[: -len(".sweep")]
         self.name = stem
-        self.results = os.path.join(self.dir, stem + ".results")
+        self.results = None  # default: NAME.results beside the sweep file
         self.base = {}  # key -> Value
         self.factors = []  # (key, [Value], line), in the file's order
         self.table_keys = None  # [runs]: the header's keys
@@ -241,6 +241,8 @@ def load(path):
     if sweep.table_keys is not None and not sweep.table_rows:
         raise at(path, section_line["runs"], "runs", None, "empty table: a header and no runs")
     check_keys(sweep, seen, section_line)
+    if sweep.results is None:
+        sweep.results = os.path.join(sweep.dir, sweep.name + ".results")
     return sweep
 
 

@@ -1,0 +1,50 @@
+# Shared by the skog-sweep tests (sourced after cli_lib.sh): a small flat
+# track and a small sweep over it, tyre x payload, short runs.
+#   sweep_setup N_PAYLOADS DISTANCE   writes $tmp/flat.grid and $tmp/s.sweep
+#   wait_until SECONDS CMD...         polls CMD every 0.1 s, bounded
+sw=$b/bin/skog-sweep
+
+sweep_setup() {
+  "$b/bin/skog-track" flat -o "$tmp/flat.grid" --length 12 --width 5 --cell 0.05
+  payloads=$(seq 0 4000 $((4000 * ($1 - 1))) | tr '\n' ' ')
+  cat >"$tmp/s.sweep" <<S
+skog-sweep 1
+[sweep]
+name = small
+[base]
+machine = $top/machines/valmet840.machine
+track = flat.grid
+speed = 1
+distance = $2
+settle = 0.2
+dt = 0.002
+[factors]
+tyre = $top/tyres/forestry_600_55_26.5_100kPa.tir $top/tyres/forestry_600_55_26.5_300kPa.tir
+payload = $payloads
+S
+}
+
+wait_until() {
+  limit=$1
+  shift
+  n=0
+  until "$@"; do
+    n=$((n + 1))
+    [ $n -le $((limit * 10)) ] || return 1
+    sleep 0.1
+  done
+}
+
+complete_count() { # RESULTS: the runs with a stamp
+  ls "$1"/runs/*/done 2>/dev/null | wc -l
+}
+
+exits() { # CODE CMD...: like expect, for commands that report several lines
+  want=$1
+  shift
+  set +e
+  "$@" >"$tmp/out" 2>"$tmp/err"
+  got=$?
+  set -e
+  [ "$got" -eq "$want" ] || { cat "$tmp/out" "$tmp/err"; fail "exit $got, expected $want: $*"; }
+}
