@@ -25,12 +25,12 @@ S
 }
 
 wait_until() {
-  limit=$1
+  wait_limit=$1
   shift
-  n=0
+  wait_n=0
   until "$@"; do
-    n=$((n + 1))
-    [ $n -le $((limit * 10)) ] || return 1
+    wait_n=$((wait_n + 1))
+    [ $wait_n -le $((wait_limit * 10)) ] || return 1
     sleep 0.1
   done
 }

@@ -65,7 +65,7 @@ expect 0 "$sw" run "$s" --engine slurm --submit --timeout 120 --poll 0.5 --resul
 echo "slurm: 6 runs in 6 array tasks, $(took "$t0")"
 grep -q '^skog-sweep: submitted job [0-9]*: 6 array tasks$' "$tmp/out" || fail "slurm: $(cat "$tmp/out")"
 grep -q 'ran 6: 6 of 6 runs complete' "$tmp/out" || fail "slurm: $(cat "$tmp/out" "$tmp/err")"
-grep -q '^#SBATCH --array=0-5$' "$tmp/slu/slurm/"small-*.sbatch || fail "not a 6-task array"
+grep -q '^#SBATCH --array=0-5$' "$tmp/slu/slurm/small.sbatch" || fail "not a 6-task array"
 expect 0 "$sw" collect "$s" --results "$tmp/slu" --no-timing -o "$tmp/slurm.tsv"
 cmp "$tmp/local.tsv" "$tmp/slurm.tsv" || fail "Slurm's table differs from the local one"
 # chunks of 4 runs per task: the script alone, submitted by sbatch itself

@@ -20,13 +20,16 @@ def write_script(ws, todo, chunk=1, jobs=0, sbatch_options=()):
     listing = "".join(" ".join(r.id for r in t) + "\n" for t in tasks)
     tag = hashlib.sha256(listing.encode()).hexdigest()[:8]
     d = os.path.join(ws.results, "slurm")
-    base = os.path.join(d, f"{ws.sweep.name}-{tag}")
-    write_atomic(base + ".tasks", listing)
+    # the tasks file is named by its content, so that writing the script
+    # again for other runs never changes what a queued job reads
+    tasks_file = os.path.join(d, f"{ws.sweep.name}-{tag}.tasks")
+    script = os.path.join(d, f"{ws.sweep.name}.sbatch")
+    write_atomic(tasks_file, listing)
     array = f"0-{len(tasks) - 1}" + (f"%{jobs}" if jobs else "")
     lines = [
         "#!/bin/sh",
         f"# skog-sweep {ws.sweep.name}: {len(todo)} runs in {len(tasks)} array tasks of up to {chunk}",
-        f"# (written by skog-sweep run --engine slurm; submit with: sbatch {base}.sbatch)",
+        f"# (written by skog-sweep run --engine slurm; submit with: sbatch {script})",
         f"#SBATCH --job-name=skog-sweep-{ws.sweep.name}",
         f"#SBATCH --array={array}",
         "#SBATCH --ntasks=1",
@@ -36,14 +39,14 @@ def write_script(ws, todo, chunk=1, jobs=0, sbatch_options=()):
     lines += [f"#SBATCH {o}" for o in sbatch_options]
     lines += [
         "set -eu",
-        f'ids=$(sed -n "$((SLURM_ARRAY_TASK_ID + 1))p" {shlex.quote(base + ".tasks")})',
+        f'ids=$(sed -n "$((SLURM_ARRAY_TASK_ID + 1))p" {shlex.quote(tasks_file)})',
         "# shellcheck disable=SC2086",
         "exec " + shlex.join(worker_command(ws)) + " $ids",
         "",
     ]
-    write_atomic(base + ".sbatch", "\n".join(lines))
-    os.chmod(base + ".sbatch", 0o755)
-    return base + ".sbatch", len(tasks)
+    write_atomic(script, "\n".join(lines))
+    os.chmod(script, 0o755)
+    return script, len(tasks)
 
 
 def slurm_command(name, *args, check_missing=True):

@@ -5,9 +5,9 @@ and labelled by its values' file names."""
 import os
 import shutil
 import subprocess
-import tempfile
 
 from .errors import SweepError, UsageError
+from .outputs import temporary_beside
 from .summary import is_number
 
 
@@ -47,7 +47,7 @@ def plot(header, table, figure, factor, varying, out):
         f"set title {quote(f'{figure} against {factor}')} noenhanced",
         f"set xlabel {quote(factor)} noenhanced",
         f"set ylabel {quote(figure)} noenhanced",
-        "set key outside right top noenhanced",
+        "set key below noenhanced",
         "set grid",
     ]
     if not numeric:
@@ -60,9 +60,7 @@ def plot(header, table, figure, factor, varying, out):
         script.append("EOD")
         plots.append(f"$d{n} using 1:2 with linespoints lw 2 pt 7 title {quote(key)}")
     script.append("plot " + ", ".join(plots))
-    d = os.path.dirname(os.path.abspath(out))
-    os.makedirs(d, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(out) + ".", suffix=".tmp", dir=d)
+    fd, tmp = temporary_beside(out)
     os.close(fd)
     try:
         text = "\n".join(script).replace("set output OUT", f"set output {quote(tmp)}") + "\n"

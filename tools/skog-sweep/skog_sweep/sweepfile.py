@@ -206,6 +206,9 @@ def load(path):
         if section == "runs":
             parse_runs_line(sweep, lineno, text)
             continue
+        if section == "factors" and text[0] in " \t" and "=" not in text.split("#")[0] and sweep.factors:
+            continue_factor(sweep, lineno, text)  # a list goes on on indented lines
+            continue
         if "=" not in text:
             raise at(path, lineno, section, None, f"'{stripped}': expected KEY = VALUE")
         key, rest = text.split("=", 1)
@@ -231,10 +234,7 @@ def load(path):
                 vals = expand_range(sweep, lineno, key, toks)
             else:
                 vals = [value_of(sweep, lineno, section, key, t) for t in toks]
-            texts = [v.text for v in vals]
-            for v in vals:
-                if texts.count(v.text) > 1:
-                    raise at(path, lineno, section, key, f"value {v.text} twice")
+            check_twice(sweep, lineno, key, vals)
             sweep.factors.append((key, vals, lineno))
     if not header_done:
         raise SweepError(f"{path}: empty: not a sweep file (the first line must be 'skog-sweep 1')")
@@ -244,6 +244,22 @@ def load(path):
     if sweep.results is None:
         sweep.results = os.path.join(sweep.dir, sweep.name + ".results")
     return sweep
+
+
+def check_twice(sweep, lineno, key, vals):
+    texts = [v.text for v in vals]
+    for v in vals:
+        if texts.count(v.text) > 1:
+            raise at(sweep.path, lineno, "factors", key, f"value {v.text} twice")
+
+
+def continue_factor(sweep, lineno, text):
+    key, vals, first = sweep.factors[-1]
+    toks = tokens_of(sweep.path, lineno, "factors", key, text)
+    if toks and len(toks) >= 2 and toks[1] == "to":
+        raise at(sweep.path, lineno, "factors", key, "a range goes on the key's own line")
+    vals.extend(value_of(sweep, lineno, "factors", key, t) for t in toks)
+    check_twice(sweep, lineno, key, vals)
 
 
 def parse_sweep_key(sweep, lineno, key, rest):
