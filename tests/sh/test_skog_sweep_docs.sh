@@ -27,12 +27,15 @@ n=0
 while IFS= read -r cmd; do
   n=$((n + 1))
   printf '$ %s\n' "$cmd"
+  t0=$(date +%s.%N)
   (cd "$top" && PATH="$b/bin:$PATH" sh -c "$cmd") >"$tmp/out" 2>"$tmp/err" </dev/null ||
     { cat "$tmp/out" "$tmp/err"; fail "docs command $n failed: $cmd"; }
   cat "$tmp/out"
+  awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { printf "(%.1f s)\n", b - a }'
   case "$cmd" in
     sbatch\ *) # the job must end before the page's next command reads it
-      wait_until 300 sh -c '[ -z "$(squeue -h 2>/dev/null)" ]' || fail "the sbatch job did not end in 300 s" ;;
+      wait_until 300 sh -c '[ -z "$(squeue -h 2>/dev/null)" ]' || fail "the sbatch job did not end in 300 s"
+      awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { printf "(the job ended %.1f s after sbatch)\n", b - a }' ;;
     *"--engine parallel"*)
       grep -q '9 complete (skipped), 0 to run' "$tmp/out" || fail "parallel did not find the study complete" ;;
   esac

@@ -54,6 +54,12 @@ expect 0 "$sw" plan "$tmp/b.sweep"
 awk 'NR == 1 { for (i = 2; i <= NF; i++) c[$i] = i; next }
      { print $1, $(c["tyre"]), $(c["payload"]), $(c["speed"]) }' "$tmp/out" | sort >"$tmp/ids-b"
 cmp -s "$tmp/ids-a" "$tmp/ids-b" || { diff "$tmp/ids-a" "$tmp/ids-b" | head; fail "the same runs have other ids"; }
+# a list continued on indented lines is the same list
+sed 's/^tyre = t100.tir t300.tir$/tyre = t100.tir\n       t300.tir   # continued/' "$tmp/a.sweep" >"$tmp/a2.sweep"
+grep -q '^       t300.tir' "$tmp/a2.sweep" || fail "test set-up: no continued line"
+"$sw" plan "$tmp/a.sweep" >"$tmp/plan-a"
+expect 0 "$sw" plan "$tmp/a2.sweep"
+cmp -s "$tmp/plan-a" "$tmp/out" || fail "a continued list gives another plan"
 # a change of the base changes every id; a value added to a factor keeps the others' ids
 sed 's/^distance = 1$/distance = 2/' "$tmp/a.sweep" >"$tmp/c.sweep"
 "$sw" plan "$tmp/c.sweep" | awk 'NR > 1 { print $1 }' | sort >"$tmp/ids-c"
