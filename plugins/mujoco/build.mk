@@ -50,3 +50,22 @@ $(BUILD)/tests/test_mujoco_plugin: tests/unit/test_mujoco_plugin.c tests/unit/te
 	  -DSKOG_MJ_TEST_PLUGIN='"$(abspath $(SKOG_MUJOCO_SO))"' -DSKOG_MJ_TEST_TOP='"$(abspath .)"' \
 	  $< -o $@ $(LDFLAGS_ALL) -L$(BUILD)/lib -lskog $(MUJOCO_LIBS) -lcmocka -lm \
 	  -Wl,-rpath,'$(abspath $(BUILD))/lib'
+
+# skog-mjsim: the forwarder of a machine file in MuJoCo (plugins/mujoco/forwarder),
+# reading the machine with skog-sim's parser (machine.c, machine_bodies.c).
+SKOG_MJSIM     := $(BUILD)/bin/skog-mjsim
+SKOG_MJSIM_SRC := plugins/mujoco/forwarder/main.c plugins/mujoco/forwarder/fw_model.c
+SKOG_MJSIM_OBJ := $(patsubst plugins/mujoco/forwarder/%.c,$(BUILD)/plugins/mujoco/forwarder/%.o,$(SKOG_MJSIM_SRC))
+SKOG_MJSIM_MC  := $(BUILD)/tools/skog-sim/machine.o $(BUILD)/tools/skog-sim/machine_bodies.o
+BINS += $(SKOG_MJSIM)
+
+$(BUILD)/plugins/mujoco/forwarder/%.o: plugins/mujoco/forwarder/%.c plugins/mujoco/forwarder/fw_model.h \
+                                       tools/skog-sim/machine.h plugins/mujoco/skog_mujoco.h | $(PYENV_STAMP)
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) -Iplugins/mujoco -Iplugins/mujoco/forwarder -Itools/skog-sim $(MUJOCO_CFLAGS) \
+	  $(CFLAGS_ALL) -c $< -o $@
+
+$(SKOG_MJSIM): $(SKOG_MJSIM_OBJ) $(SKOG_MJSIM_MC) $(BUILD)/lib/libskog.so
+	@mkdir -p $(@D)
+	$(CC) $(LDFLAGS_ALL) -o $@ $(SKOG_MJSIM_OBJ) $(SKOG_MJSIM_MC) -L$(BUILD)/lib -lskog $(MUJOCO_LIBS) -lm \
+	  -Wl,-rpath,'$$ORIGIN/../lib'

@@ -25,7 +25,7 @@ static void step_tyre(const mjModel *m, mjData *d, int instance, mj_wheel *w, mj
   const int b = w->body;
   skog_wheel_state ws = SKOG_WHEEL_STATE_INIT;
   mjtNum vel[6]; /* rot:lin at the body frame's origin, world orientation */
-  mj_objectVelocity(m, d, mjOBJ_BODY, b, vel, 0);
+  mj_objectVelocity(m, d, mjOBJ_XBODY, b, vel, 0); /* at the frame origin, not the com */
   const mjtNum *R = d->xmat + 9 * b; /* row-major body-to-world rotation */
   for (int k = 0; k < 3; k++) {
     ws.centre[k] = d->xpos[3 * b + k];
