@@ -8,7 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "rig_outfile.h"
+#include "outset.h"
 #include "rig_error.h"
 
 extern char **environ;
@@ -26,11 +26,10 @@ int rig_plot_open(rig_plot *p, const char *png, int width, int height, skog_erro
   memset(p, 0, sizeof *p);
   if (strlen(png) >= sizeof p->png) return rig_fail(err, SKOG_ERANGE, "%s: path too long", png);
   strcpy(p->png, png);
-  if (outfile_temp_name(png, p->tmp_png, sizeof p->tmp_png) ||
-      outfile_temp_name(png, p->script, sizeof p->script)) {
-    int e = errno;
+  if (outset_reserve(png, p->tmp_png, sizeof p->tmp_png) ||
+      outset_scratch(png, p->script, sizeof p->script)) {
     rig_plot_abandon(p);
-    return rig_fail(err, SKOG_EIO, "%s: cannot write beside it: %s", png, strerror(e));
+    return rig_fail(err, SKOG_EIO, "%s", outset_error());
   }
   p->f = fopen(p->script, "w");
   if (!p->f) {
@@ -70,8 +69,7 @@ int rig_plot_render(rig_plot *p, skog_error *err) {
   p->f = NULL;
   if (bad) return rig_fail(err, SKOG_EIO, "%s: cannot write the plot script", p->png);
   int rc = run_gnuplot(p->script);
-  unlink(p->script);
-  outfile_forget(p->script);
+  outset_drop(p->script);
   p->script[0] = '\0';
   if (rc == -1)
     return rig_fail(err, SKOG_EIO, "%s: cannot run gnuplot (install it, or pass --no-png)", p->png);
@@ -82,20 +80,15 @@ int rig_plot_render(rig_plot *p, skog_error *err) {
 
 int rig_plot_commit(rig_plot *p, skog_error *err) {
   if (!p->rendered) return rig_fail(err, SKOG_EINVAL, "%s: nothing drawn", p->png);
-  if (rename(p->tmp_png, p->png) != 0) {
-    int e = errno;
-    rig_plot_abandon(p);
-    return rig_fail(err, SKOG_EIO, "%s: cannot write: %s", p->png, strerror(e));
-  }
-  outfile_forget(p->tmp_png);
+  /* the picture waits for outset_publish with the run's other outputs */
   p->tmp_png[0] = '\0';
   return SKOG_OK;
 }
 
 void rig_plot_abandon(rig_plot *p) {
   if (p->f) fclose(p->f), p->f = NULL;
-  if (p->script[0]) unlink(p->script), outfile_forget(p->script), p->script[0] = '\0';
-  if (p->tmp_png[0]) unlink(p->tmp_png), outfile_forget(p->tmp_png), p->tmp_png[0] = '\0';
+  if (p->script[0]) outset_drop(p->script), p->script[0] = '\0';
+  if (p->tmp_png[0]) outset_drop(p->tmp_png), p->tmp_png[0] = '\0';
 }
 
 void rig_png_beside(const char *csv, char *png, size_t cap) {

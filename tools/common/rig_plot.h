@@ -1,6 +1,6 @@
 /* PNGs drawn by gnuplot that appear whole or not at all: the script and
- * the picture are written to temporaries beside the target (skog-sim's
- * outfile.c, reused) and the picture is renamed into place by commit. The
+ * the picture are written to temporaries beside the target (outset.h) and
+ * the picture is published with the run's other outputs. The
  * data go into the script as gnuplot datablocks, so no other file is read. */
 #ifndef RIG_PLOT_H
 #define RIG_PLOT_H
@@ -15,8 +15,8 @@ extern "C" {
 
 typedef struct {
   char png[4096];
-  char tmp_png[4096 + 16];
-  char script[4096 + 16];
+  char tmp_png[4096 + 32];
+  char script[4096 + 32];
   FILE *f;      /* the script, open between open and render */
   int rendered; /* tmp_png holds the picture */
 } rig_plot;
@@ -27,7 +27,7 @@ int rig_plot_open(rig_plot *p, const char *png, int width, int height, skog_erro
 void rig_plot_quoted(FILE *f, const char *s);
 /* Runs gnuplot on the script; the picture waits in its temporary. */
 int rig_plot_render(rig_plot *p, skog_error *err);
-/* Renames the picture into place. */
+/* The picture is complete; outset_publish puts it in place. */
 int rig_plot_commit(rig_plot *p, skog_error *err);
 /* Removes every temporary. */
 void rig_plot_abandon(rig_plot *p);

@@ -15,7 +15,7 @@ extern "C" {
 #endif
 
 typedef struct {
-  char *tmp, *path;
+  char *tmp; /* reserved in the run's output set (tools/common/outset.h) */
 } g2g_pending_file;
 
 typedef struct {
@@ -29,8 +29,8 @@ const char *g2g_out_reserve(g2g_outputs *o, const char *path, g2g_diag *d);
 FILE *g2g_out_open(g2g_outputs *o, const char *path, g2g_diag *d);
 /* Closes a file from g2g_out_open, checking that every byte got out. */
 int g2g_out_close(FILE *f, const char *path, g2g_diag *d);
-/* Renames every temporary file into place (-1 if one fails); or removes
- * them all. Both free o's lists. */
+/* Puts every output in place (outset_publish: -1 if one fails); or
+ * removes them all. Both free o's lists. */
 int g2g_out_commit(g2g_outputs *o, g2g_diag *d);
 void g2g_out_abort(g2g_outputs *o);
 

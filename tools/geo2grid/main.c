@@ -17,6 +17,7 @@
 #include "g2g_pipeline.h"
 #include "g2g_read.h"
 #include "g2g_write.h"
+#include "outset.h"
 #include "skog/version.h"
 
 static const double MAIN_PI = 3.14159265358979323846;
@@ -340,6 +341,7 @@ static int parse(cli *c, int argc, char **argv, g2g_diag *d) {
       if (g2g_codes_parse_option(&c->codes, val, d)) return fail("%s", d->error);
     } else if (!strcmp(name, "--friction-table")) {
       if (g2g_codes_read_file(&c->codes, val, d)) return fail_data(d);
+      outset_input(val);
     } else if (!strcmp(name, "--obj-up")) {
       if (!strcmp(val, "z")) c->obj_up_y = 0;
       else if (!strcmp(val, "y")) c->obj_up_y = 1;
@@ -414,6 +416,8 @@ static int print_points(const g2g_mesh *m, const g2g_names *names, double mu_def
 static int write_outputs(const cli *c, const g2g_result *r, const char *prov, g2g_diag *d) {
   g2g_outputs out = {0};
   int rc = 0;
+  for (size_t k = 0; k < c->ninputs; k++)
+    if (outset_input(c->inputs[k])) return g2g_fail(d, "%s", outset_error());
   if (c->output) {
     const char *tmp = g2g_out_reserve(&out, c->output, d);
     rc = !tmp || g2g_write_grid(tmp, r, c->opt.mu_default, prov, d);
@@ -477,6 +481,7 @@ int main(int argc, char **argv) {
     return rc < 0 ? 0 : rc;
   }
   d.quiet = c.quiet;
+  outset_cleanup_on_signals(); /* an interrupted run leaves no temporary */
   g2g_mesh survey;
   g2g_mesh_init(&survey);
   g2g_names names;

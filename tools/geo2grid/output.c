@@ -1,4 +1,5 @@
-/* Outputs under temporary names, renamed into place together at the end. */
+/* Outputs under temporary names, put in place together at the end
+ * (tools/common/outset.h). */
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -7,44 +8,27 @@
 #include <unistd.h>
 
 #include "g2g_write.h"
-
-/* mkstemp is POSIX; declared here in case the headers hide it. */
-int mkstemp(char *template_);
+#include "outset.h"
 
 const char *g2g_out_reserve(g2g_outputs *o, const char *path, g2g_diag *d) {
-  size_t len = strlen(path);
-  const char *slash = strrchr(path, '/');
-  size_t dir = slash ? (size_t)(slash - path) + 1 : 0;
-  char *tmp = malloc(len + 32);
-  char *copy = malloc(len + 1);
-  g2g_pending_file *grown = realloc(o->files, (o->n + 1) * sizeof *grown);
-  if (grown) o->files = grown;
-  if (!tmp || !copy || !grown) {
-    free(tmp);
+  char tmp[4200];
+  if (outset_reserve(path, tmp, sizeof tmp)) {
+    g2g_fail(d, "%s", outset_error());
+    return NULL;
+  }
+  char *copy = malloc(strlen(tmp) + 1);
+  g2g_pending_file *grown = copy ? realloc(o->files, (o->n + 1) * sizeof *grown) : NULL;
+  if (!grown) {
     free(copy);
+    outset_drop(tmp);
     g2g_fail(d, "%s: out of memory", path);
     return NULL;
   }
-  /* DIR/.NAME.tmp-XXXXXX: hidden, and on the same file system as NAME. */
-  memcpy(tmp, path, dir);
-  snprintf(tmp + dir, len + 32 - dir, ".%s.tmp-XXXXXX", path + dir);
-  int fd = mkstemp(tmp);
-  if (fd < 0) {
-    g2g_fail(d, "%s: cannot create a file beside it: %s", path, strerror(errno));
-    free(tmp);
-    free(copy);
-    return NULL;
-  }
-  /* mkstemp makes it private; an output gets the usual 0666 less umask. */
-  mode_t mask = umask(0);
-  umask(mask);
-  fchmod(fd, 0666 & ~mask);
-  close(fd);
-  memcpy(copy, path, len + 1);
-  o->files[o->n].tmp = tmp;
-  o->files[o->n].path = copy;
+  o->files = grown;
+  strcpy(copy, tmp);
+  o->files[o->n].tmp = copy;
   o->n++;
-  return tmp;
+  return copy;
 }
 
 FILE *g2g_out_open(g2g_outputs *o, const char *path, g2g_diag *d) {
@@ -63,27 +47,18 @@ int g2g_out_close(FILE *f, const char *path, g2g_diag *d) {
 }
 
 static void release(g2g_outputs *o) {
-  for (size_t k = 0; k < o->n; k++) {
-    free(o->files[k].tmp);
-    free(o->files[k].path);
-  }
+  for (size_t k = 0; k < o->n; k++) free(o->files[k].tmp);
   free(o->files);
   o->files = NULL;
   o->n = 0;
 }
 
 int g2g_out_commit(g2g_outputs *o, g2g_diag *d) {
-  int rc = 0;
-  for (size_t k = 0; k < o->n; k++) {
-    if (rc == 0 && rename(o->files[k].tmp, o->files[k].path) != 0)
-      rc = g2g_fail(d, "%s: cannot rename into place: %s", o->files[k].path, strerror(errno));
-    if (rc) unlink(o->files[k].tmp);
-  }
   release(o);
-  return rc;
+  return outset_publish() ? g2g_fail(d, "%s", outset_error()) : 0;
 }
 
 void g2g_out_abort(g2g_outputs *o) {
-  for (size_t k = 0; k < o->n; k++) unlink(o->files[k].tmp);
+  for (size_t k = 0; k < o->n; k++) outset_drop(o->files[k].tmp);
   release(o);
 }

@@ -19,7 +19,7 @@
 #include "fit_lm.hpp"
 
 extern "C" {
-#include "rig_outfile.h"
+#include "outset.h"
 #include "rig_plot.h"
 #include "tyre_params.h"
 }
@@ -472,10 +472,13 @@ int main(int argc, char **argv) {
 
   // Outputs: every one to a temporary, all renamed at the end.
   outfile tir, res;
-  if (outfile_open(&tir, out.c_str()) != 0) return error_exit(1, out + ": cannot write: " + std::strerror(errno));
+  for (const Table &t : tables)
+    if (outset_input(t.path.c_str()) != 0) return error_exit(1, outset_error());
+  if (!start_path.empty() && outset_input(start_path.c_str()) != 0) return error_exit(1, outset_error());
+  if (outfile_open(&tir, out.c_str()) != 0) return error_exit(1, outset_error());
   if (outfile_open(&res, residuals_path.c_str()) != 0) {
     outfile_abandon(&tir);
-    return error_exit(1, residuals_path + ": cannot write: " + std::strerror(errno));
+    return error_exit(1, outset_error());
   }
   auto abandon = [&](rig_plot *pl) {
     outfile_abandon(&tir);
@@ -523,17 +526,18 @@ int main(int argc, char **argv) {
     return error_exit(1, out + ": the written file does not load: " + e.message);
   }
   skog_tyre_params_free(check_raw);
-  if (outfile_commit(&tir) != 0) {
+  if (outfile_close(&tir) != 0) {
     int err = errno;
     abandon(plotting ? &plot : nullptr);
     return error_exit(1, out + ": cannot write: " + std::strerror(err));
   }
-  if (outfile_commit(&res) != 0) {
+  if (outfile_close(&res) != 0) {
     int err = errno;
     if (plotting) rig_plot_abandon(&plot);
     return error_exit(1, residuals_path + ": cannot write: " + std::strerror(err));
   }
   if (plotting && rig_plot_commit(&plot, &e) != SKOG_OK) return error_exit(1, e.message);
+  if (outset_publish() != 0) return error_exit(1, outset_error());
   if (!quiet)
     std::printf("skog-fit: wrote %s, %s%s%s\n", out.c_str(), residuals_path.c_str(),
                 plotting ? ", " : "", plotting ? png_path.c_str() : "");

@@ -6,6 +6,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "outset.h"
 #include "sl_cmd.h"
 
 static const char usage[] =
@@ -47,35 +48,30 @@ static int types(const sl_registry *reg) {
   return 0;
 }
 
-/* Output to FILE through a temporary beside it, renamed when complete. */
+/* Output to FILE through a reserved temporary (outset.h), or stdout. */
 typedef struct {
   FILE *f;
-  char tmp[4096];
+  char tmp[4200];
   const char *path;
-} outfile;
+} output_file;
 
-static FILE *out_open(outfile *o, const char *path) {
+static FILE *out_open(output_file *o, const char *path) {
   o->path = path;
-  if (!path || strcmp(path, "-") == 0) {
-    o->f = stdout;
-    o->tmp[0] = 0;
-    return o->f;
-  }
-  if (snprintf(o->tmp, sizeof o->tmp, "%s.tmp%ld", path, (long)getpid()) >= (int)sizeof o->tmp)
-    die(2, "%s: path too long", path);
+  o->tmp[0] = 0;
+  if (!path || strcmp(path, "-") == 0) return o->f = stdout;
+  if (outset_reserve(path, o->tmp, sizeof o->tmp)) die(1, "%s", outset_error());
   o->f = fopen(o->tmp, "w");
   if (!o->f) die(1, "%s: %s", path, strerror(errno));
   return o->f;
 }
 
-static int out_close(outfile *o, int ok) {
-  if (!o->tmp[0]) return fflush(o->f) == 0 && ok ? 0 : -1;
+/* 0, or -1 and errno (0: no reason known) when it could not be written. */
+static int out_close(output_file *o, int ok) {
+  errno = 0;
+  if (!o->tmp[0]) return fflush(o->f) == 0 && !ferror(o->f) && ok ? 0 : -1;
   int bad = ferror(o->f);
   bad |= fclose(o->f) != 0;
-  if (!ok || bad || rename(o->tmp, o->path) != 0) {
-    unlink(o->tmp);
-    return -1;
-  }
+  if (!ok || bad) return outset_drop(o->tmp), -1;
   return 0;
 }
 
@@ -135,6 +131,8 @@ int main(int argc, char **argv) {
   if (is_plot && npos < 3) die(2, "usage: skog-log plot LOG CHANNEL FIELD... -o PNG");
   if (is_plot && !output) die(2, "plot: -o PNG is required");
 
+  outset_cleanup_on_signals();
+  if (outset_input(pos[0])) die(1, "%s", outset_error());
   const uint8_t *buf;
   size_t len;
   int mapped;
@@ -146,11 +144,12 @@ int main(int argc, char **argv) {
   } else if (is_stats) {
     rc = sl_stats(&ctx, buf, len, npos == 2 ? pos[1] : NULL);
   } else if (is_csv) {
-    outfile o;
+    output_file o;
     ctx.out = out_open(&o, output);
     rc = sl_csv(&ctx, buf, len, pos[1]);
     if (out_close(&o, rc == 0) != 0 && rc == 0) {
-      snprintf(ctx.why, sizeof ctx.why, "%s: could not be written", output ? output : "stdout");
+      snprintf(ctx.why, sizeof ctx.why, "%s: could not be written%s%s", output ? output : "stdout",
+               errno ? ": " : "", errno ? strerror(errno) : "");
       rc = 1;
     }
   } else {
@@ -161,12 +160,15 @@ int main(int argc, char **argv) {
     }
     sl_plot_data pd;
     rc = sl_plot_collect(&ctx, buf, len, pos[1], pos + 2, (size_t)(npos - 2), against, &pd);
-    if (rc == 0) rc = sl_plot_write(&ctx, &pd, against, title, output);
+    char tmp[4200];
+    if (rc == 0 && outset_reserve(output, tmp, sizeof tmp)) die(1, "%s", outset_error());
+    if (rc == 0) rc = sl_plot_write(&ctx, &pd, against, title, output, tmp);
     sl_plot_data_free(&pd);
   }
   sl_unmap_file(buf, len, mapped);
   sl_registry_free(&reg);
   free(pos);
   if (rc) die(1, "%s", ctx.why);
+  if (outset_publish()) die(1, "%s", outset_error());
   return 0;
 }

@@ -122,8 +122,9 @@ typedef struct {
 int sl_plot_collect(sl_ctx *ctx, const uint8_t *buf, size_t len, const char *channel,
                     const char *const *fields, size_t nfields, int against, sl_plot_data *pd);
 void sl_plot_data_free(sl_plot_data *pd);
-/* Draws pd with gnuplot into png (through a temporary file renamed at the end). */
+/* Draws pd with gnuplot into tmp, the temporary the caller reserved for png
+ * (which names it in messages) and puts in place. */
 int sl_plot_write(sl_ctx *ctx, const sl_plot_data *pd, int against, const char *title,
-                  const char *png);
+                  const char *png, const char *tmp);
 
 #endif

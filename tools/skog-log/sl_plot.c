@@ -178,23 +178,12 @@ static int is_png(const char *path) {
 }
 
 int sl_plot_write(sl_ctx *ctx, const sl_plot_data *pd, int against, const char *title,
-                  const char *png) {
-  char tmp[4096];
-  if (snprintf(tmp, sizeof tmp, "%s.tmp%ld", png, (long)getpid()) >= (int)sizeof tmp)
-    return fail(ctx, "output path too long", NULL);
-  /* The output's directory first, for a plain reason when it is not writable. */
-  FILE *probe = fopen(tmp, "wb");
-  if (!probe) {
-    snprintf(ctx->why, sizeof ctx->why, "%s: %s", png, strerror(errno));
-    return 1;
-  }
-  fclose(probe);
+                  const char *png, const char *tmp) {
   /* gnuplot's own messages go to a file, the last line of which becomes
    * the one-line reason if it fails. */
   char errpath[] = "/tmp/skog-log-gnuplot-XXXXXX";
   int efd = mkstemp(errpath);
   if (efd < 0) {
-    unlink(tmp);
     return fail(ctx, "cannot make a temporary file", NULL);
   }
   close(efd);
@@ -202,7 +191,6 @@ int sl_plot_write(sl_ctx *ctx, const sl_plot_data *pd, int against, const char *
   snprintf(cmd, sizeof cmd, "gnuplot 2>%s", errpath);
   FILE *g = popen(cmd, "w");
   if (!g) {
-    unlink(tmp);
     unlink(errpath);
     return fail(ctx, "cannot run gnuplot", NULL);
   }
@@ -245,15 +233,10 @@ int sl_plot_write(sl_ctx *ctx, const sl_plot_data *pd, int against, const char *
     }
     if (e) fclose(e);
     unlink(errpath);
-    unlink(tmp);
     snprintf(ctx->why, sizeof ctx->why, "gnuplot failed to draw %s%s%s", png, last[0] ? ": " : "",
              last);
     return 1;
   }
   unlink(errpath);
-  if (rename(tmp, png) != 0) {
-    unlink(tmp);
-    return fail(ctx, "cannot write ", png);
-  }
   return 0;
 }

@@ -146,6 +146,7 @@ int rig_cmd_static(int argc, char **argv) {
       rig_error(RIG_EXIT_FAIL, "%s", err.message);
       goto done;
     }
+    if (outset_input(measured_path)) { rig_error(RIG_EXIT_FAIL, "%s", outset_error()); goto done; }
   }
   if (rig_ground_build(&c.ground, &ground, &err) != SKOG_OK ||
       rig_press_init(&press, c.tyre, ground, rig_ground_top(&c.ground), 0, &err) != SKOG_OK) {

@@ -194,8 +194,8 @@ int rig_outputs_open(rig_outputs *o, const rig_common *c) {
     o->f = stdout;
     return 0;
   }
-  if (outfile_open(&o->csv, c->csv) != 0)
-    return rig_error(RIG_EXIT_FAIL, "%s: cannot write: %s", c->csv, strerror(errno));
+  if (outset_input(c->tyre_path) || outfile_open(&o->csv, c->csv) != 0)
+    return rig_error(RIG_EXIT_FAIL, "%s", outset_error());
   o->f = o->csv.f;
   return 0;
 }
@@ -227,7 +227,7 @@ int rig_outputs_commit(rig_outputs *o) {
       rig_outputs_abandon(o);
       return rig_error(RIG_EXIT_FAIL, "cannot write the CSV to standard output");
     }
-  } else if (outfile_commit(&o->csv) != 0) {
+  } else if (outfile_close(&o->csv) != 0) {
     o->f = NULL;
     int e = errno;
     rig_outputs_abandon(o);
@@ -237,6 +237,7 @@ int rig_outputs_commit(rig_outputs *o) {
   if (o->plotting && rig_plot_commit(&o->plot, &err) != SKOG_OK)
     return rig_error(RIG_EXIT_FAIL, "%s", err.message);
   o->plotting = 0;
+  if (outset_publish() != 0) return rig_error(RIG_EXIT_FAIL, "%s", outset_error());
   return 0;
 }
 

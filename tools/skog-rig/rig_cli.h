@@ -6,7 +6,7 @@
 #include <stddef.h>
 #include <stdio.h>
 
-#include "rig_outfile.h"
+#include "outset.h"
 #include "rig_ground.h"
 #include "rig_plot.h"
 #include "skog/tyre.h"

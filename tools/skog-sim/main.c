@@ -9,7 +9,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "outfile.h"
+#include "outset.h"
 #include "run.h"
 #include "sim.h"
 
@@ -196,7 +196,11 @@ int main(int argc, char **argv) {
   ro.lcm_url = lcm;
   ro.progress = isatty(2) && !quiet;
 
-  outfile_cleanup_on_signals();
+  outset_cleanup_on_signals();
+  /* no output may overwrite what the run reads */
+  const char *inputs[] = {cfg.machine_path, cfg.track_path, cfg.steer_path, cfg.plugin_path};
+  for (size_t k = 0; k < sizeof inputs / sizeof inputs[0]; k++)
+    if (outset_input(inputs[k])) die(2, "%s", outset_error());
   dSetErrorHandler(ode_fatal);
   dSetDebugHandler(ode_fatal);
   dSetMessageHandler(ode_message);
@@ -212,12 +216,14 @@ int main(int argc, char **argv) {
   }
   if (ro.summary_path) {
     outfile o;
-    if (outfile_open(&o, ro.summary_path)) die(1, "%s: cannot write: %s", ro.summary_path, strerror(errno));
+    if (outfile_open(&o, ro.summary_path)) die(1, "%s", outset_error());
     run_write_summary(o.f, s, &cfg, &r);
-    if (outfile_commit(&o)) die(1, "%s: cannot write: %s", ro.summary_path, strerror(errno));
+    if (outfile_close(&o)) die(1, "%s: cannot write: %s", ro.summary_path, strerror(errno));
   }
-  if (!quiet) run_write_summary(stdout, s, &cfg, &r);
   if (ro.plot_prefix && run_plot(s, &cfg, &r, ro.plot_prefix, &err)) die(1, "%s", err.message);
+  /* every output is complete: only now is any of them put in place */
+  if (outset_publish()) die(1, "%s", outset_error());
+  if (!quiet) run_write_summary(stdout, s, &cfg, &r);
   run_result_free(&r);
   sim_destroy(s);
   return 0;

@@ -9,7 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "outfile.h"
+#include "outset.h"
 #include "run.h"
 #include "sim_internal.h"
 
@@ -60,9 +60,11 @@ static int one_plot(const sim *s, const sim_config *cfg, const run_result *r, co
   char png[4096], data[4200], script[4200], tmp_png[4200];
   if ((size_t)snprintf(png, sizeof png, "%s-%s-bogies.png", prefix, which) >= sizeof png)
     return fail(err, SKOG_ERANGE, "prefix too long", NULL);
-  if (outfile_temp_name(png, data, sizeof data) || outfile_temp_name(png, script, sizeof script) ||
-      outfile_temp_name(png, tmp_png, sizeof tmp_png))
-    return fail(err, SKOG_EIO, "cannot write beside", png);
+  if (outset_reserve(png, tmp_png, sizeof tmp_png)) return fail(err, SKOG_EIO, outset_error(), NULL);
+  if (outset_scratch(png, data, sizeof data) || outset_scratch(png, script, sizeof script)) {
+    outset_drop(tmp_png), outset_drop(data);
+    return fail(err, SKOG_EIO, outset_error(), NULL);
+  }
   int rc = SKOG_OK;
   FILE *d = fopen(data, "w"), *g = d ? fopen(script, "w") : NULL;
   if (!d || !g) {
@@ -106,15 +108,11 @@ static int one_plot(const sim *s, const sim_config *cfg, const run_result *r, co
     rc = fail(err, SKOG_EIO, "gnuplot failed (is gnuplot with pngcairo installed?) for", png);
     goto out;
   }
-  if (rename(tmp_png, png) != 0) {
-    rc = fail(err, SKOG_EIO, "cannot write", png);
-    goto out;
-  }
-  outfile_forget(tmp_png);
+  /* the picture waits in tmp_png for outset_publish */
 out:
-  unlink(data), outfile_forget(data);
-  unlink(script), outfile_forget(script);
-  if (rc) unlink(tmp_png), outfile_forget(tmp_png);
+  outset_drop(data);
+  outset_drop(script);
+  if (rc) outset_drop(tmp_png);
   return rc;
 }
 

@@ -9,13 +9,13 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "outfile.h"
+#include "outset.h"
 #include "sim_internal.h"
 
 static int fail(skog_error *err, int code, const char *what, const char *detail) {
   if (err) {
     err->code = code;
-    snprintf(err->message, sizeof err->message, "--lcm: %s%s%.200s", what, detail ? ": " : "",
+    snprintf(err->message, sizeof err->message, "--lcm: %.60s%s%.180s", what, detail ? ": " : "",
              detail ? detail : "");
   }
   return code;
@@ -43,7 +43,7 @@ int sim_publish_close(sim_publish *p, int ok, skog_error *err) {
 
 struct sim_publish {
   skog_telemetry *tel;
-  char path[4096], tmp[4096 + 16]; /* a log file: its name and the temporary */
+  char path[4096], tmp[4096 + 32]; /* a log file: its name and the temporary */
   int nbogies;
   int bogie_joint[MC_MAX_JOINTS];
   double bogie[MC_MAX_JOINTS], wheel_speed[MC_MAX_WHEELS];
@@ -61,12 +61,15 @@ static int log_url(sim_publish *p, const char *url, char *buf, size_t n, skog_er
     const char *q = strchr(path, '?');
     len = q ? (size_t)(q - path) : strlen(path);
     query = q ? q : "";
+    /* the log is written whole, to a temporary: appending to one that is
+     * there would silently replace it instead */
+    if (q && strcmp(q, "?mode=w") != 0)
+      return fail(err, SKOG_EINVAL, "appending or other modes are not supported (only ?mode=w)", q);
   }
   if (len == 0 || len >= sizeof p->path) return fail(err, SKOG_EINVAL, "no log path in", url);
   memcpy(p->path, path, len);
   p->path[len] = '\0';
-  if (outfile_temp_name(p->path, p->tmp, sizeof p->tmp))
-    return fail(err, SKOG_EIO, "cannot write beside", p->path);
+  if (outset_reserve(p->path, p->tmp, sizeof p->tmp)) return fail(err, SKOG_EIO, "cannot write the log", outset_error());
   if (snprintf(buf, n, "file://%s%s", p->tmp, query) >= (int)n) return fail(err, SKOG_EINVAL, "URL too long", NULL);
   return SKOG_OK;
 }
@@ -146,20 +149,13 @@ int sim_publish_step(sim_publish *p, const sim *s, skog_error *err) {
 }
 
 int sim_publish_close(sim_publish *p, int ok, skog_error *err) {
+  (void)err;
   if (!p) return SKOG_OK;
-  int rc = SKOG_OK;
   skog_telemetry_close(p->tel); /* flushes the log */
-  if (p->tmp[0]) {
-    if (ok && rename(p->tmp, p->path) == 0) {
-      outfile_forget(p->tmp);
-    } else {
-      if (ok) rc = fail(err, SKOG_EIO, "cannot write", p->path);
-      unlink(p->tmp);
-      outfile_forget(p->tmp);
-    }
-  }
+  /* the log waits for outset_publish with the run's other outputs */
+  if (p->tmp[0] && !ok) outset_drop(p->tmp);
   free(p);
-  return rc;
+  return SKOG_OK;
 }
 
 #endif

@@ -10,7 +10,7 @@
 #include <string.h>
 #include <time.h>
 
-#include "outfile.h"
+#include "outset.h"
 #include "publish.h"
 #include "sim_internal.h"
 
@@ -141,8 +141,7 @@ int run_simulation(sim *s, const run_options *o, run_result *r, skog_error *err)
   outfile csv = {0};
   if (o->csv_path) {
     if (outfile_open(&csv, o->csv_path)) {
-      if (err) err->code = SKOG_EIO, snprintf(err->message, sizeof err->message, "%s: cannot write: %s",
-                                             o->csv_path, strerror(errno));
+      if (err) err->code = SKOG_EIO, snprintf(err->message, sizeof err->message, "%s", outset_error());
       return SKOG_EIO;
     }
     csv_header(csv.f, s, &r->angles);
@@ -205,7 +204,7 @@ int run_simulation(sim *s, const run_options *o, run_result *r, skog_error *err)
   if (csv.f) {
     if (rc) {
       outfile_abandon(&csv);
-    } else if (outfile_commit(&csv)) {
+    } else if (outfile_close(&csv)) {
       rc = SKOG_EIO;
       if (err) err->code = rc, snprintf(err->message, sizeof err->message, "%s: cannot write: %s",
                                         o->csv_path, strerror(errno));

@@ -20,6 +20,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "outset.h"
 #include "skog/skog.h"
 
 #define PI 3.14159265358979323846
@@ -179,18 +180,12 @@ int main(int argc, char **argv) {
                hmax, (unsigned long long)seed);
   }
   skog_terrain_set_provenance(t, prov, NULL);
-  /* the library writes the file; a temporary and a rename make it whole */
-  char tmp[4096];
-  if ((size_t)snprintf(tmp, sizeof tmp, "%s.tmp%ld", out, (long)getpid()) >= sizeof tmp)
-    die(2, "-o: path too long");
-  if (skog_terrain_save(t, tmp, &err)) {
-    unlink(tmp);
-    die(1, "%s", err.message);
-  }
-  if (rename(tmp, out) != 0) {
-    unlink(tmp);
-    die(1, "%s: cannot write: %s", out, strerror(errno));
-  }
+  /* the library writes the file into a reserved temporary (outset.h) */
+  char tmp[4200];
+  outset_cleanup_on_signals();
+  if (outset_reserve(out, tmp, sizeof tmp)) die(1, "%s", outset_error());
+  if (skog_terrain_save(t, tmp, &err)) die(1, "%s", err.message);
+  if (outset_publish()) die(1, "%s", outset_error());
   skog_terrain_free(t);
   free(z), free(gx), free(gy);
   return 0;
