@@ -107,8 +107,8 @@ int main(void) {
   if (sl_registry_init(&reg) != 0) die("registry", NULL);
   const uint8_t *buf;
   size_t len;
-  int mapped;
-  if (sl_map_file(flood, &buf, &len, &mapped) != 0) die("map", NULL);
+  size_t shrunk; /* the length the file had if it was cut while read */
+  if (sl_read_file(flood, &buf, &len, &shrunk) != 0) die("map", NULL);
   FILE *null = fopen("/dev/null", "w");
   sl_ctx ctx = {null, stderr, &reg, flood, ""};
   sl_channels tab;
@@ -123,7 +123,7 @@ int main(void) {
   if (sl_csv(&ctx, buf, len, "SKOG_TYRES") != 0) die("csv", NULL);
   double tc = now() - t0;
   size_t msg_bytes = len / (size_t)nmsg;
-  sl_unmap_file(buf, len, mapped);
+  sl_free_file(buf);
   printf("SKOG_TYRES (8 tyres, %zu bytes a record), %d messages:\n", msg_bytes, nmsg);
   printf("  written by skog_telemetry (file://)   %10.0f msg/s  %7.1f MB/s\n", nmsg / tw,
          (double)len / tw / 1e6);
@@ -141,7 +141,7 @@ int main(void) {
     if (wa < bare_wall) bare_wall = wa;
     if (wb < logged_wall) logged_wall = wb;
   }
-  if (sl_map_file(log, &buf, &len, &mapped) != 0) die("map", NULL);
+  if (sl_read_file(log, &buf, &len, &shrunk) != 0) die("map", NULL);
   if (sl_scan(&ctx, buf, len, &tab, &tot) != 0) die("scan", NULL);
   long steps = (long)(RUN_SECONDS * 1000 + 0.5);
   int complete = !tot.truncated && !tot.skipped_stretches;
@@ -171,7 +171,7 @@ int main(void) {
          "                  (the steadier figure; target: under 5 %%)\n", 100 * share);
   printf("  every step logged: %s\n", complete ? "yes, no loss" : "NO: messages missing");
   sl_channels_free(&tab);
-  sl_unmap_file(buf, len, mapped);
+  sl_free_file(buf);
   sl_registry_free(&reg);
   fclose(null);
   unlink(log);

@@ -60,16 +60,16 @@ typedef struct {
   sl_registry reg;
   const uint8_t *buf;
   size_t len;
-  int mapped;
+  size_t shrunk; /* the length the file had if it was cut while read */
 } readback;
 
 static void open_log(readback *r, const char *p) {
   assert_int_equal(sl_registry_init(&r->reg), 0);
-  assert_int_equal(sl_map_file(p, &r->buf, &r->len, &r->mapped), 0);
+  assert_int_equal(sl_read_file(p, &r->buf, &r->len, &r->shrunk), 0);
 }
 
 static void close_log(readback *r) {
-  sl_unmap_file(r->buf, r->len, r->mapped);
+  sl_free_file(r->buf);
   sl_registry_free(&r->reg);
 }
 

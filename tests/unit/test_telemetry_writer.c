@@ -56,8 +56,8 @@ static void test_order_and_content(void **state) {
 
   const uint8_t *b;
   size_t len;
-  int mapped;
-  assert_int_equal(sl_map_file(path, &b, &len, &mapped), 0);
+  size_t shrunk; /* the length the file had if it was cut while read */
+  assert_int_equal(sl_read_file(path, &b, &len, &shrunk), 0);
   sl_log log;
   sl_log_init(&log, b, len);
   sl_record r;
@@ -81,7 +81,7 @@ static void test_order_and_content(void **state) {
     k++;
   }
   assert_int_equal(k, n);
-  sl_unmap_file(b, len, mapped);
+  sl_free_file(b);
 }
 
 static void test_empty_log(void **state) {

@@ -134,9 +134,14 @@ int main(int argc, char **argv) {
   outset_cleanup_on_signals();
   if (outset_input(pos[0])) die(1, "%s", outset_error());
   const uint8_t *buf;
-  size_t len;
-  int mapped;
-  if (sl_map_file(pos[0], &buf, &len, &mapped) != 0) die(1, "%s: %s", pos[0], strerror(errno));
+  size_t len, shrunk;
+  if (sl_read_file(pos[0], &buf, &len, &shrunk) != 0) {
+    if (errno == EFBIG) die(1, "%s: more than %zu MiB, the most skog-log reads", pos[0], SL_MAX_FILE >> 20);
+    die(1, "%s: %s", pos[0], strerror(errno));
+  }
+  if (shrunk)
+    fprintf(stderr, "skog-log: %s: cut from %zu to %zu bytes while being read; the rest is read\n", pos[0],
+            shrunk, len);
   sl_ctx ctx = {stdout, stderr, &reg, pos[0], ""};
   int rc;
   if (is_info) {
@@ -165,7 +170,7 @@ int main(int argc, char **argv) {
     if (rc == 0) rc = sl_plot_write(&ctx, &pd, against, title, output, tmp);
     sl_plot_data_free(&pd);
   }
-  sl_unmap_file(buf, len, mapped);
+  sl_free_file(buf);
   sl_registry_free(&reg);
   free(pos);
   if (rc) die(1, "%s", ctx.why);

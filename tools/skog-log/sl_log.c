@@ -6,7 +6,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -113,61 +112,71 @@ int sl_log_next(sl_log *log, sl_record *rec, sl_issue *issue) {
   return SL_ISSUE;
 }
 
-int sl_map_file(const char *path, const uint8_t **buf, size_t *len, int *mapped) {
-  *buf = NULL;
-  *len = 0;
-  *mapped = 0;
-  int fd = open(path, O_RDONLY);
-  if (fd < 0) return -1;
-  struct stat st;
-  if (fstat(fd, &st) == 0 && S_ISREG(st.st_mode)) {
-    if (st.st_size == 0) {
-      close(fd);
-      return 0;
-    }
-    void *p = mmap(NULL, (size_t)st.st_size, PROT_READ, MAP_PRIVATE, fd, 0);
-    if (p != MAP_FAILED) {
-      close(fd);
-      *buf = p;
-      *len = (size_t)st.st_size;
-      *mapped = 1;
-      return 0;
-    }
-  }
-  /* Not mappable (a pipe, a terminal): read it all. */
-  size_t cap = 1 << 16, n = 0;
-  uint8_t *b = malloc(cap);
+/* Reads fd to its end, at most cap bytes (EFBIG past them), into a buffer
+ * of size bytes (a regular file's length), grown by doubling when the
+ * input goes on (a stream, or a file still being written). */
+static int read_all(int fd, size_t size, size_t cap, uint8_t **out, size_t *len) {
+  size_t have = size ? size : 1 << 16, n = 0;
+  uint8_t *b = malloc(have);
+  if (!b) return errno = ENOMEM, -1;
   for (;;) {
-    if (!b) {
-      close(fd);
-      errno = ENOMEM;
-      return -1;
+    if (n == have) {
+      /* full: one byte more says whether the input goes on */
+      uint8_t more;
+      ssize_t r = read(fd, &more, 1);
+      if (r < 0 && errno == EINTR) continue;
+      if (r == 0) break;
+      size_t grown = r < 0 || have >= cap ? 0 : have > cap / 2 ? cap : have * 2;
+      uint8_t *nb = grown ? realloc(b, grown) : NULL;
+      if (!nb) {
+        int e = r < 0 ? errno : have >= cap ? EFBIG : ENOMEM;
+        free(b);
+        return errno = e, -1;
+      }
+      b = nb, have = grown;
+      b[n++] = more;
+      continue;
     }
-    ssize_t r = read(fd, b + n, cap - n);
+    ssize_t r = read(fd, b + n, have - n);
     if (r < 0) {
       if (errno == EINTR) continue;
       int e = errno;
       free(b);
-      close(fd);
-      errno = e;
-      return -1;
+      return errno = e, -1;
     }
     if (r == 0) break;
     n += (size_t)r;
-    if (n == cap) {
-      uint8_t *nb = cap > SIZE_MAX / 2 ? NULL : realloc(b, cap * 2);
-      if (!nb) free(b);
-      b = nb;
-      cap *= 2;
-    }
   }
+  *out = b;
+  *len = n;
+  return 0;
+}
+
+int sl_read_file(const char *path, const uint8_t **buf, size_t *len, size_t *shrunk) {
+  *buf = NULL;
+  *len = 0;
+  *shrunk = 0;
+  int fd = open(path, O_RDONLY);
+  if (fd < 0) return -1;
+  struct stat st;
+  size_t size = 0;
+  if (fstat(fd, &st) == 0 && S_ISREG(st.st_mode)) {
+    if ((uint64_t)st.st_size > SL_MAX_FILE) {
+      close(fd);
+      return errno = EFBIG, -1;
+    }
+    size = (size_t)st.st_size;
+  }
+  uint8_t *b = NULL;
+  size_t n = 0;
+  int rc = read_all(fd, size, SL_MAX_FILE, &b, &n);
+  int e = errno;
   close(fd);
+  if (rc) return errno = e, -1;
+  if (size && n < size) *shrunk = size;
   *buf = b;
   *len = n;
   return 0;
 }
 
-void sl_unmap_file(const uint8_t *buf, size_t len, int mapped) {
-  if (mapped) munmap((void *)buf, len);
-  else free((void *)buf);
-}
+void sl_free_file(const uint8_t *buf) { free((void *)buf); }

@@ -60,10 +60,16 @@ enum { SL_END = 0, SL_RECORD = 1, SL_ISSUE = 2 };
  * final record), or SL_END. A log is read by calling it until SL_END. */
 int sl_log_next(sl_log *log, sl_record *rec, sl_issue *issue);
 
-/* The whole file in memory, read-only: mapped, or read when it cannot be
- * mapped (a pipe). 0, or -1 with errno set. */
-int sl_map_file(const char *path, const uint8_t **buf, size_t *len, int *mapped);
-void sl_unmap_file(const uint8_t *buf, size_t len, int mapped);
+/* The most of a log read: a larger file, or a stream (a pipe, /dev/zero)
+ * that goes on past it, is refused (EFBIG) rather than held in memory. */
+#define SL_MAX_FILE ((size_t)1 << 30)
+
+/* The whole file in memory, read (never mapped: a file cut short by
+ * another program while mapped would kill the reader with SIGBUS). 0, or
+ * -1 with errno set. *shrunk is the length the file had when opened if it
+ * was cut while being read (*len is what was there), else 0. */
+int sl_read_file(const char *path, const uint8_t **buf, size_t *len, size_t *shrunk);
+void sl_free_file(const uint8_t *buf);
 
 /* Big-endian readers; the caller has checked the bounds. */
 static inline uint32_t sl_be32(const uint8_t *p) {
