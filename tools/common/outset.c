@@ -79,6 +79,16 @@ void outset_cleanup_on_signals(void) {
   }
 }
 
+static void mask_signals(int how) {
+  sigset_t s;
+  sigemptyset(&s);
+  sigaddset(&s, SIGINT), sigaddset(&s, SIGTERM), sigaddset(&s, SIGHUP), sigaddset(&s, SIGPIPE);
+  sigprocmask(how, &s, NULL);
+}
+
+void outset_hold_signals(void) { mask_signals(SIG_BLOCK); }
+void outset_release_signals(void) { mask_signals(SIG_UNBLOCK); }
+
 static entry *free_entry(void) {
   static int registered;
   if (!registered) atexit(remove_all), registered = 1;

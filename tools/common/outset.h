@@ -50,6 +50,11 @@ void outset_discard(void);
 /* Also removes the temporaries when SIGINT, SIGTERM, SIGHUP or SIGPIPE
  * ends the process (which then ends as the signal would have). */
 void outset_cleanup_on_signals(void);
+/* Defers those signals while a writer makes temporaries of its own that
+ * the set cannot see (the library's skog_terrain_save writes beside the
+ * name it is given, then renames): a signal then arrives after it. */
+void outset_hold_signals(void);
+void outset_release_signals(void);
 /* The last failure, "PATH: reason". */
 const char *outset_error(void);
 

@@ -420,7 +420,9 @@ static int write_outputs(const cli *c, const g2g_result *r, const char *prov, g2
     if (outset_input(c->inputs[k])) return g2g_fail(d, "%s", outset_error());
   if (c->output) {
     const char *tmp = g2g_out_reserve(&out, c->output, d);
+    outset_hold_signals(); /* the library's own temporary is not in the set */
     rc = !tmp || g2g_write_grid(tmp, r, c->opt.mu_default, prov, d);
+    outset_release_signals();
   }
   if (!rc && c->adams) {
     FILE *f = g2g_out_open(&out, c->adams, d);

@@ -184,7 +184,9 @@ int main(int argc, char **argv) {
   char tmp[4200];
   outset_cleanup_on_signals();
   if (outset_reserve(out, tmp, sizeof tmp)) die(1, "%s", outset_error());
+  outset_hold_signals(); /* the library's own temporary is not in the set */
   if (skog_terrain_save(t, tmp, &err)) die(1, "%s", err.message);
+  outset_release_signals();
   if (outset_publish()) die(1, "%s", outset_error());
   skog_terrain_free(t);
   free(z), free(gx), free(gy);
