@@ -56,6 +56,9 @@ RHO_INTERRADIAL = 0.75           # K_INTERRADIAL / K1
 ZETA = 0.05                      # vertical damping ratio of the tyre ("light")
 G = 9.81
 PRESSURES = (100e3, 200e3, 300e3)
+# The first build's fitted values (the literal (3)-(4)), for the files' notes.
+FIRST_BUILD = {100: ("18800", "109000", "14100", "131"), 200: ("30600", "178000", "23000", "201"),
+               300: ("42400", "246000", "31800", "207")}
 FIT_DELTAS = [0.02 + 0.0025 * i for i in range(25)]  # 2 .. 8 cm
 
 
@@ -79,8 +82,9 @@ def ring_flat(r, h):
     return out
 
 
-def ring_force(ring, k1, k2, k):
-    """Vertical force of one disc: (2)-(4), clamped at >= 0, times sin(theta)."""
+def ring_literal(ring, k1, k2, k):
+    """Vertical force of one disc by the first build's literal (2)-(4)
+    (INTERRADIAL_MODEL = 0), clamped at >= 0, times sin(theta)."""
     d = [x for x, _ in ring]
     n = len(ring)
     total = 0.0
@@ -97,6 +101,42 @@ def ring_force(ring, k1, k2, k):
             f += k * (di - dn)
         total += max(f, 0.0) * math.sin(th)
     return total
+
+
+def ring_solve(g, k1, k2, k):
+    """The ring of model.md §4 (INTERRADIAL_MODEL = 1): the deflections that
+    minimise sum k1 d^2/2 + k2 |d|^3/3 + k/2 (d_i+1 - d_i)^2 subject to
+    d_i >= g_i (None: no ground), by projected Gauss-Seidel (each element's
+    equation is a quadratic with a closed-form root), and the ground's force
+    p_i on each element. The library solves the same problem by an active
+    set (lib/src/tyre_ring.c); this is the slow, simple form."""
+    n = len(g)
+    d = [max(x, 0.0) if x is not None else 0.0 for x in g]
+    for _ in range(10000):
+        change = 0.0
+        for i in range(n):
+            s = k * (d[(i - 1) % n] + d[(i + 1) % n])
+            # k1 x + k2 x^2 + 2 k x = s, x >= 0 (s >= 0 here)
+            a, b = k2, k1 + 2 * k
+            x = s / b if a == 0 else (-b + math.sqrt(b * b + 4 * a * s)) / (2 * a)
+            if g[i] is not None and x < g[i]:
+                x = g[i]
+            change = max(change, abs(x - d[i]))
+            d[i] = x
+        if change <= 1e-15:
+            break
+    p = []
+    for i in range(n):
+        f = k1 * d[i] + k2 * d[i] * abs(d[i]) + k * (2 * d[i] - d[(i - 1) % n] - d[(i + 1) % n])
+        p.append(max(f, 0.0) if g[i] is not None and d[i] <= g[i] + 1e-15 else 0.0)
+    return d, p
+
+
+def ring_force(ring, k1, k2, k):
+    """Vertical force of one disc, the ring (the library's default)."""
+    g = [x if x > 0 else None for x, _ in ring]
+    _, p = ring_solve(g, k1, k2, k)
+    return sum(pi * math.sin(th) for pi, (_, th) in zip(p, ring))
 
 
 def flat_force(delta, k1, k2, k):
@@ -137,25 +177,28 @@ def sig3(x):
 
 def fit(p):
     """K1, K2 >= 0 by least squares in relative error, with K_INTERRADIAL =
-    RHO_INTERRADIAL K1; the clamping makes F nearly but not exactly linear in
-    (K1, K2), so the linear fit is repeated on the result's scale."""
-    k1, k2 = 20e3, 0.0
-    for _ in range(4):
+    RHO_INTERRADIAL K1. The ring's force is homogeneous of degree one in
+    the stiffnesses but not linear in K1 and K2 apart, so this is Gauss-
+    Newton on (K1, K2) with the derivatives by differences."""
+    k1, k2 = 20e3, 1e5
+    for _ in range(6):
         rows = []
         for d in FIT_DELTAS:
             t = target(d, p)
-            f1 = flat_force(d, k1, 0.0, RHO_INTERRADIAL * k1) / k1 / t
-            f2 = flat_force(d, 0.0, 1.0, 0.0) / t
-            rows.append((f1, f2))
-        s11 = sum(a * a for a, _ in rows)
-        s12 = sum(a * b for a, b in rows)
-        s22 = sum(b * b for _, b in rows)
-        t1 = sum(a for a, _ in rows)
-        t2 = sum(b for _, b in rows)
+            f = flat_force(d, k1, k2, RHO_INTERRADIAL * k1)
+            h1, h2 = 1e-4 * k1, 1e-4 * max(k2, 1e3)
+            j1 = (flat_force(d, k1 + h1, k2, RHO_INTERRADIAL * (k1 + h1)) - f) / h1 / t
+            j2 = (flat_force(d, k1, k2 + h2, RHO_INTERRADIAL * k1) - f) / h2 / t
+            rows.append((j1, j2, 1 - f / t))
+        s11 = sum(a * a for a, _, _ in rows)
+        s12 = sum(a * b for a, b, _ in rows)
+        s22 = sum(b * b for _, b, _ in rows)
+        t1 = sum(a * r for a, _, r in rows)
+        t2 = sum(b * r for _, b, r in rows)
         det = s11 * s22 - s12 * s12
-        k1, k2 = (t1 * s22 - t2 * s12) / det, (s11 * t2 - s12 * t1) / det
+        k1, k2 = k1 + (t1 * s22 - t2 * s12) / det, k2 + (s11 * t2 - s12 * t1) / det
         if k2 < 0:
-            k1, k2 = t1 / s11, 0.0
+            k2 = 0.0
     return sig3(k1), sig3(k2)
 
 
@@ -212,6 +255,11 @@ def tir_text(t):
     for pen, f0, fk in t["logs"]:
         w("$   pressed %2.0f mm: %6.0f without K_INTERRADIAL, %6.0f with it"
           % (pen * 1e3, f0, fk))
+    w("$ Refitted for the ring (INTERRADIAL_MODEL = 1, model.md §4 revised): the")
+    w("$ free elements beside the contact now carry load, so K1, K2 and with them")
+    w("$ K_INTERRADIAL and C_RADIAL were fitted again to the same curve; the first")
+    w("$ build's set (literal (3)-(4)) was K1 %s, K2 %s, K_INTERRADIAL %s, C_RADIAL %s."
+      % FIRST_BUILD[kpa])
     w("$--------------------------------------------------------------------------")
     def kv(key, value, comment=None):
         line = "%-20s = %s" % (key, value)
@@ -230,6 +278,7 @@ def tir_text(t):
     w("[MODEL]")
     kv("PROPERTY_FILE_FORMAT", "'SKOG5DISC'")
     kv("OUTSIDE_MODE", "0", "edge height held off the grid (the library's default)")
+    kv("INTERRADIAL_MODEL", "1", "the radial-interradial ring of model.md §4 (the default)")
     w("[DIMENSION]")
     kv("UNLOADED_RADIUS", "%.5f" % UNLOADED_RADIUS,
        "SOURCED: size designation: 26.5 in rim / 2 + 0.55 x 600 mm")

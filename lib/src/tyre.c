@@ -96,7 +96,7 @@ int skog_tyre_create(const skog_tyre_params *params, skog_tyre **out, skog_error
   t->ring_d = calloc(all, sizeof *t->ring_d);
   t->ring_p = calloc(all, sizeof *t->ring_p);
   t->pinned = calloc(all, sizeof *t->pinned);
-  t->ring_work = malloc(8 * ne * sizeof *t->ring_work);
+  t->ring_work = malloc(9 * ne * sizeof *t->ring_work);
   t->ring_soil = malloc(ne * sizeof *t->ring_soil);
   if (!t->cphi || !t->sphi || !t->disc || !t->state_s || !t->state_q || !t->defl ||
       !t->contact_of || !t->contact || !t->dres || !t->gap || !t->ring_d || !t->ring_p ||

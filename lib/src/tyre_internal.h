@@ -78,6 +78,7 @@ typedef struct {
 
 /* The ring solve's work, counted (tyre_ring.c). */
 typedef struct {
+  long solves;            /* disc rings solved */
   long active_set_passes; /* passes of the active-set update */
   long newton_steps;      /* Newton steps over all passes */
 } sk_ring_stats;
@@ -115,7 +116,7 @@ struct skog_tyre {
   double *gap;               /* g_i of the last search, -INFINITY: no ground */
   double *ring_d, *ring_p;   /* the ring's d_i (free elements too) and p_i */
   unsigned char *pinned;     /* held at the ground's bound */
-  double *ring_work;         /* scratch of the solve: 8 ne */
+  double *ring_work;         /* scratch of the solve: 9 ne */
   const sk_soil_law **ring_soil; /* ne: the laws of one disc's elements */
   sk_ring_stats ring_stats;  /* counts since create, for benches */
   int stepped;               /* a step has filled the results */
@@ -180,7 +181,7 @@ typedef struct {
 
 /* Solves pb: d (n, in: warm start; out: the deflections), p (n, out: the
  * ground's force on each element, >= 0), pinned (n, in: warm start; out:
- * the elements held at their bound), work (scratch of 8 n). stats may be
+ * the elements held at their bound), work (scratch of 9 n). stats may be
  * NULL; its counts are added to. SKOG_OK, or SKOG_ENOCONV when the budget
  * runs out (d and p are then not to be used). */
 int sk_ring_solve(const sk_ring_problem *pb, double *d, double *p, unsigned char *pinned,

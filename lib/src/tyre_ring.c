@@ -151,56 +151,73 @@ static void ring_linear_solve(int n, double k, const double *b, const unsigned c
   for (int i = 0; i < n; i++) r[i] -= fact * z[i];
 }
 
-/* Newton's method on the free elements with the pinned ones held: returns
- * the iterations used, or -1 if the budget ran out. */
+/* The free elements' residuals into rhs (negated, the Newton right side)
+ * and the Jacobian's diagonal into diag; pinned rows are zero. Returns the
+ * largest |residual|. */
+static double residuals(const sk_ring_problem *pb, const double *d, const unsigned char *pinned,
+                        double *rhs, double *diag) {
+  const int n = pb->n;
+  const double k1 = pb->k1, k2 = pb->k2, k = pb->k;
+  double worst = 0;
+  for (int i = 0; i < n; i++) {
+    if (pinned[i]) {
+      rhs[i] = 0, diag[i] = 1;
+      continue;
+    }
+    const double di = d[i], dm = d[i == 0 ? n - 1 : i - 1], dp = d[i == n - 1 ? 0 : i + 1];
+    const double a = fabs(di);
+    double r = k1 * di + k2 * di * a + k * (2 * di - dm - dp);
+    double slope = k1 + 2 * k2 * a + 2 * k;
+    if (pb->soil && pb->soil[i]) {
+      double ds;
+      r -= pb->soil[i]->area * sk_soil_pressure(pb->soil[i], pb->g[i] - di, &ds);
+      slope += pb->soil[i]->area * ds;
+    }
+    rhs[i] = -r;
+    diag[i] = slope;
+    worst = fabs(r) > worst ? fabs(r) : worst;
+  }
+  return worst;
+}
+
+/* Newton's method on the free elements with the pinned ones held, until
+ * every residual is within tol. A full step is taken when it lowers the
+ * largest residual; otherwise the step is halved until the energy falls.
+ * Returns the steps taken, or -1 if the budget ran out; work then holds
+ * the residuals' Newton right side (n) and the Jacobian's diagonal (n) at
+ * the final d, for the polishing step. */
 static int newton(const sk_ring_problem *pb, double *d, const unsigned char *pinned,
                   double *work, int budget, double tol) {
   const int n = pb->n;
   double *rhs = work, *diag = work + n, *trial = work + 2 * n, *scratch = work + 3 * n;
-  int polished = 0;
-  for (int it = 0; it <= budget; it++) {
-    double worst = 0;
-    for (int i = 0; i < n; i++) {
-      if (pinned[i]) {
-        rhs[i] = 0;
-        continue;
-      }
-      double r = residual(pb, d, i);
-      rhs[i] = -r;
-      if (fabs(r) > worst) worst = fabs(r);
-    }
-    /* Converged: one step more, which Newton's quadratic convergence takes
-     * to rounding, so that the answer does not depend on the warm start
-     * (a host's integrator differentiates the force by the hub's state). */
-    if (worst <= tol) {
-      if (polished || worst == 0) return it;
-      polished = 1;
-    }
-    if (it == budget) break;
-    for (int i = 0; i < n; i++) {
-      double slope = pb->k1 + 2 * pb->k2 * fabs(d[i]) + 2 * pb->k;
-      if (pb->soil && pb->soil[i]) {
-        double ds;
-        sk_soil_pressure(pb->soil[i], pb->g[i] - d[i], &ds);
-        slope += pb->soil[i]->area * ds;
-      }
-      diag[i] = slope;
-    }
+  double *rhs_t = work + 6 * n, *diag_t = work + 7 * n;
+  double worst = residuals(pb, d, pinned, rhs, diag);
+  int steps = 0;
+  while (worst > tol) {
+    if (steps == budget) return -1;
+    steps++;
     ring_linear_solve(n, pb->k, diag, pinned, rhs, scratch);
-    /* Without a cubic or soil term the energy is quadratic and the step
-     * exact; otherwise backtrack until the energy falls. */
-    int exact = pb->k2 == 0 && !pb->soil;
-    double e0 = exact ? 0 : energy(pb, d), t = 1;
-    /* Near the answer the energy's fall is below its rounding: allow that. */
-    double slack = 64 * DBL_EPSILON * (fabs(e0) + 1e-300) * n;
-    for (int ls = 0; ls < 40; ls++) {
-      for (int i = 0; i < n; i++) trial[i] = d[i] + t * rhs[i];
-      if (exact || energy(pb, trial) <= e0 + slack) break;
-      t *= 0.5;
+    for (int i = 0; i < n; i++) trial[i] = d[i] + rhs[i];
+    double worst_t = residuals(pb, trial, pinned, rhs_t, diag_t);
+    if (!(worst_t < worst) && !(worst_t <= tol)) {
+      /* Backtrack on the energy, which a Newton step of a convex problem
+       * lowers when short enough; near the answer its fall is below its
+       * rounding, which is allowed. */
+      double e0 = energy(pb, d), t = 1;
+      double slack = 64 * DBL_EPSILON * (fabs(e0) + 1e-300) * n;
+      for (int ls = 0; ls < 40; ls++) {
+        t *= 0.5;
+        for (int i = 0; i < n; i++) trial[i] = d[i] + t * rhs[i];
+        if (energy(pb, trial) <= e0 + slack) break;
+      }
+      worst_t = residuals(pb, trial, pinned, rhs_t, diag_t);
     }
     memcpy(d, trial, (size_t)n * sizeof *d);
+    memcpy(rhs, rhs_t, (size_t)n * sizeof *rhs);
+    memcpy(diag, diag_t, (size_t)n * sizeof *diag);
+    worst = worst_t;
   }
-  return -1;
+  return steps;
 }
 
 int sk_ring_solve(const sk_ring_problem *pb, double *d, double *p, unsigned char *pinned,
@@ -228,7 +245,6 @@ int sk_ring_solve(const sk_ring_problem *pb, double *d, double *p, unsigned char
   if (!constrained) {
     /* Nothing touches: the ring is at rest. */
     for (int i = 0; i < n; i++) d[i] = p[i] = pinned[i] = 0;
-    if (st) st->active_set_passes = 0;
     return SKOG_OK;
   }
   /* A warm start may leave free elements below their bounds; the first
@@ -251,17 +267,28 @@ int sk_ring_solve(const sk_ring_problem *pb, double *d, double *p, unsigned char
     }
     if (!changed) break;
   }
-  if (st) st->active_set_passes = passes + 1;
+  if (st) st->active_set_passes += passes + 1, st->solves++;
   if (passes == pb->max_passes) return SKOG_ENOCONV;
+  /* The set has settled and Newton's last residuals are those of d: one
+   * step more, which quadratic convergence takes to rounding, so that the
+   * answer does not depend on the warm start (a host's integrator
+   * differentiates the force by the hub's state). */
+  double *rhs = nwork, *diag = nwork + n;
+  ring_linear_solve(n, pb->k, diag, pinned, rhs, nwork + 3 * n);
+  for (int i = 0; i < n; i++) d[i] += rhs[i];
   for (int i = 0; i < n; i++) {
-    double r = residual(pb, d, i);
-    double ground = 0;
-    if (pb->soil && pb->soil[i]) {
+    double total = 0;
+    if (pinned[i]) {
+      total = residual(pb, d, i); /* the ring's push less the soil's */
+      if (pb->soil && pb->soil[i]) {
+        double ds;
+        total += pb->soil[i]->area * sk_soil_pressure(pb->soil[i], pb->g[i] - d[i], &ds);
+      }
+    } else if (pb->soil && pb->soil[i]) {
       double ds;
-      ground = pb->soil[i]->area * sk_soil_pressure(pb->soil[i], pb->g[i] - d[i], &ds);
+      total = pb->soil[i]->area * sk_soil_pressure(pb->soil[i], pb->g[i] - d[i], &ds);
     }
     /* p_i: what the ground pushes with, the soil's and the bound's. */
-    double total = ground + (pinned[i] ? r : 0);
     p[i] = total > 0 ? total : 0;
     if (!isfinite(d[i]) || !isfinite(p[i])) return SKOG_ENOCONV;
   }

@@ -62,6 +62,7 @@ static skog_terrain *stony_grid(int flat) {
 
 typedef struct {
   double us;       /* CPU microseconds per step */
+  double passes, newton; /* the ring solve: active-set passes and Newton steps per disc solved */
   double searched; /* element rays searched per step */
   double touching; /* elements in contact per step */
 } sk_bench_result;
@@ -76,6 +77,7 @@ static sk_bench_result run(skog_tyre *tyre, const skog_terrain *terrain, int pat
   w.velocity[0] = speed;
   w.angular_velocity[1] = speed / (r0 - 0.05);
   long searched = 0, touching = 0;
+  sk_ring_stats st0 = tyre->ring_stats;
   double t0 = now();
   for (int k = 0; k < steps; k++) {
     /* The same stretch of ground on both paths: 2 m, stepped to fit. */
@@ -87,25 +89,41 @@ static sk_bench_result run(skog_tyre *tyre, const skog_terrain *terrain, int pat
     searched += tyre->searched;
     touching += o.elements_in_contact;
   }
-  sk_bench_result r = {(now() - t0) / steps * 1e6, (double)searched / steps,
-                       (double)touching / steps};
+  double us = (now() - t0) / steps * 1e6;
+  long solves = tyre->ring_stats.solves - st0.solves;
+  double per = solves > 0 ? 1.0 / (double)solves : 0;
+  sk_bench_result r = {us,
+                       (double)(tyre->ring_stats.active_set_passes - st0.active_set_passes) * per,
+                       (double)(tyre->ring_stats.newton_steps - st0.newton_steps) * per,
+                       (double)searched / steps, (double)touching / steps};
   return r;
 }
 
-static void line(const char *name, skog_tyre *tyre, const skog_terrain *terrain, int steps) {
+/* One ground: the ring (the default) on the fast path, beside the first
+ * build's literal rule on the same fast path and the ring on the
+ * every-element reference path; the ring's own share is the difference
+ * to the literal rule (the same search, the same friction). */
+static void line(const char *name, skog_tyre *tyre, skog_tyre *literal,
+                 const skog_terrain *terrain, int steps) {
   sk_bench_result f = run(tyre, terrain, SK_TYRE_PATH_FAST, steps);
+  sk_bench_result l = run(literal, terrain, SK_TYRE_PATH_FAST, steps);
   sk_bench_result r = run(tyre, terrain, SK_TYRE_PATH_REFERENCE, steps / 20);
   double n = (double)skog_tyre_element_count(tyre);
-  printf("  %-28s %7.2f us/step %6.1f M elem/s %5.1f searched %4.1f touching | reference "
-         "%7.1f us/step %5.2f M elem/s | %5.1fx\n",
-         name, f.us, n / f.us, f.searched, f.touching, r.us, n / r.us, r.us / f.us);
+  printf("  %-28s %6.2f us/step %5.1f M elem/s %5.1f searched %4.1f touching; ring %4.0f %% "
+         "(%.2f passes, %.2f Newton a disc) | first build %6.2f us (%.2fx) | reference %6.1f us "
+         "(%.1fx)\n",
+         name, f.us, n / f.us, f.searched, f.touching, 100 * (f.us - l.us) / f.us, f.passes,
+         f.newton, l.us, f.us / l.us, r.us, r.us / f.us);
 }
 
 int main(void) {
   skog_tyre_params *p = NULL;
   skog_tyre *tyre = NULL;
   skog_error err;
-  if (skog_tyre_params_default(&p, &err) != SKOG_OK || skog_tyre_create(p, &tyre, &err) != SKOG_OK) {
+  skog_tyre *literal = NULL;
+  if (skog_tyre_params_default(&p, &err) != SKOG_OK || skog_tyre_create(p, &tyre, &err) != SKOG_OK ||
+      skog_tyre_params_set(p, "INTERRADIAL_MODEL", 0, &err) != SKOG_OK ||
+      skog_tyre_create(p, &literal, &err) != SKOG_OK) {
     fprintf(stderr, "%s\n", err.message);
     return 1;
   }
@@ -115,13 +133,14 @@ int main(void) {
   printf("default tyre: %zu elements, dt 1 ms, 1 m/s, centre 5 cm below the free radius\n",
          skog_tyre_element_count(tyre));
   const int steps = 20000;
-  printf("  %-28s %s\n", "ground", "fast path (CPU, one core)                          | baseline");
-  line("flat plane", tyre, plane, steps);
-  line("flat grid (2 cm, bicubic)", tyre, flat, steps);
-  line("stony grid (2 cm, bicubic)", tyre, stony, steps);
+  printf("  %-28s %s\n", "ground", "the ring, fast path (CPU, one core) | baselines");
+  line("flat plane", tyre, literal, plane, steps);
+  line("flat grid (2 cm, bicubic)", tyre, literal, flat, steps);
+  line("stony grid (2 cm, bicubic)", tyre, literal, stony, steps);
   skog_terrain_set_interpolation(stony, SKOG_INTERP_BILINEAR);
-  line("stony grid (2 cm, bilinear)", tyre, stony, steps);
+  line("stony grid (2 cm, bilinear)", tyre, literal, stony, steps);
   skog_tyre_free(tyre);
+  skog_tyre_free(literal);
   skog_tyre_params_free(p);
   skog_terrain_free(plane);
   skog_terrain_free(flat);

@@ -12,7 +12,7 @@
 #define N_MAX 1440
 
 typedef struct {
-  double g[N_MAX], d[N_MAX], p[N_MAX], work[8 * N_MAX];
+  double g[N_MAX], d[N_MAX], p[N_MAX], work[9 * N_MAX];
   unsigned char pinned[N_MAX];
   sk_ring_problem pb;
 } ring;
