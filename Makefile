@@ -14,8 +14,14 @@
 # tests/*/), so that a new tool or test needs no edit here.
 
 PREFIX  ?= /usr/local
+BINDIR  ?= $(PREFIX)/bin
 LIBDIR  ?= $(PREFIX)/lib
 INCDIR  ?= $(PREFIX)/include
+DATADIR ?= $(PREFIX)/share
+SKOG_DATADIR ?= $(DATADIR)/skog
+JAVADIR ?= $(DATADIR)/java
+PYTHONDIR ?= $(SKOG_DATADIR)/python
+PKGCONFIGDIR ?= $(LIBDIR)/pkgconfig
 DESTDIR ?=
 BUILD   ?= build
 SAN     ?=
@@ -61,6 +67,27 @@ BENCH_PROGS := $(patsubst tests/bench/%.c,$(BUILD)/bench/%,$(sort $(wildcard tes
 FUZZ_SRC    := $(sort $(wildcard tests/fuzz/fuzz_*.c))
 FUZZ_PROGS  := $(patsubst tests/fuzz/%.c,$(BUILD)/fuzz/%,$(FUZZ_SRC))
 RESULTS     := $(BUILD)/test-results
+
+# What parts install (make install; each build.mk adds its own):
+#   INSTALL_BIN      programs, into $(BINDIR)
+#   INSTALL_LIB      libraries and plug-ins, into $(LIBDIR)
+#   INSTALL_HEADERS  headers, into $(INCDIR)/skog
+#   INSTALL_PC       pkg-config templates (NAME.pc.in), into $(PKGCONFIGDIR)
+#   INSTALL_DATA     DIR:FILE pairs, FILE into $(SKOG_DATADIR)/DIR
+#   INSTALL_TARGETS  phony rules of a part's own, for anything else (each
+#                    makes the folders it writes), and UNINSTALL_FILES
+#                    what they install outside the folders above
+INSTALL_BIN     :=
+INSTALL_LIB     :=
+INSTALL_HEADERS := $(wildcard lib/include/skog/*.h)
+INSTALL_PC      := skog.pc.in
+INSTALL_DATA    := $(foreach f,$(wildcard tyres/*.tir),tyres:$(f)) \
+                   $(foreach f,$(wildcard tyres/measured/*.csv tyres/measured/README.md),tyres/measured:$(f)) \
+                   $(foreach f,$(wildcard machines/*.machine),machines:$(f)) \
+                   $(foreach f,$(wildcard soils/*.soil),soils:$(f)) \
+                   $(foreach f,$(wildcard docs/examples/*.c),examples:$(f))
+INSTALL_TARGETS :=
+UNINSTALL_FILES :=
 
 .PHONY: all lib deps test check unit san-unit sh-tests fuzz-smoke fuzz demo bench \
         checkabi abi-baseline install uninstall clean
@@ -194,25 +221,38 @@ abi-baseline: $(LIB_SO)
 	abidw --headers-dir lib/include/skog --no-corpus-path --out-file $(ABI_BASELINE) $(LIB_SO)
 
 # --- install -----------------------------------------------------------------
+# Every path in the .pc files is ${prefix}-relative, so that
+# pkg-config --define-prefix relocates an installed tree.
 
-$(BUILD)/skog.pc: skog.pc.in $(VERSION_H)
-	@mkdir -p $(@D)
-	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBDIR@|$(LIBDIR)|' -e 's|@INCDIR@|$(INCDIR)|' \
-	    -e 's|@VERSION@|$(VERSION)|' $< > $@
+pc_rel = $(patsubst $(PREFIX)%,$${prefix}%,$(1))
+PC_SED := -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBDIR@|$(call pc_rel,$(LIBDIR))|' \
+          -e 's|@INCDIR@|$(call pc_rel,$(INCDIR))|' -e 's|@DATADIR@|$(call pc_rel,$(SKOG_DATADIR))|' \
+          -e 's|@JAVADIR@|$(call pc_rel,$(JAVADIR))|' -e 's|@PYTHONDIR@|$(call pc_rel,$(PYTHONDIR))|' \
+          -e 's|@VERSION@|$(VERSION)|'
 
-install: lib $(BUILD)/skog.pc
-	install -d $(DESTDIR)$(INCDIR)/skog $(DESTDIR)$(LIBDIR)/pkgconfig
-	install -m 644 lib/include/skog/*.h $(DESTDIR)$(INCDIR)/skog/
+install: lib $(INSTALL_BIN) $(INSTALL_LIB) $(INSTALL_HEADERS) $(INSTALL_PC) \
+         $(foreach d,$(INSTALL_DATA),$(word 2,$(subst :, ,$(d)))) $(INSTALL_TARGETS)
+	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(LIBDIR) $(DESTDIR)$(INCDIR)/skog $(DESTDIR)$(PKGCONFIGDIR)
+	install -m 644 $(INSTALL_HEADERS) $(DESTDIR)$(INCDIR)/skog/
 	install -m 644 $(LIB_A) $(DESTDIR)$(LIBDIR)/
 	install -m 755 $(LIB_SO) $(DESTDIR)$(LIBDIR)/
 	ln -sf libskog.so.$(VERSION) $(DESTDIR)$(LIBDIR)/$(SONAME)
 	ln -sf $(SONAME) $(DESTDIR)$(LIBDIR)/libskog.so
-	install -m 644 $(BUILD)/skog.pc $(DESTDIR)$(LIBDIR)/pkgconfig/skog.pc
-	$(INSTALL_EXTRA)
+	$(if $(INSTALL_LIB),install -m 644 $(filter %.a,$(INSTALL_LIB)) $(DESTDIR)$(LIBDIR)/)
+	$(if $(filter %.so,$(INSTALL_LIB)),install -m 755 $(filter %.so,$(INSTALL_LIB)) $(DESTDIR)$(LIBDIR)/)
+	$(if $(INSTALL_BIN),install -m 755 $(INSTALL_BIN) $(DESTDIR)$(BINDIR)/)
+	for p in $(INSTALL_PC); do \
+	  sed $(PC_SED) $$p > $(DESTDIR)$(PKGCONFIGDIR)/$$(basename $$p .in) || exit 1; done
+	for d in $(INSTALL_DATA); do \
+	  install -d $(DESTDIR)$(SKOG_DATADIR)/$${d%%:*} && \
+	  install -m 644 $${d#*:} $(DESTDIR)$(SKOG_DATADIR)/$${d%%:*}/ || exit 1; done
 
 uninstall:
-	rm -rf $(DESTDIR)$(INCDIR)/skog
-	rm -f $(DESTDIR)$(LIBDIR)/libskog.* $(DESTDIR)$(LIBDIR)/pkgconfig/skog.pc
+	rm -rf $(DESTDIR)$(INCDIR)/skog $(DESTDIR)$(SKOG_DATADIR)
+	rm -f $(DESTDIR)$(LIBDIR)/libskog.* $(addprefix $(DESTDIR)$(LIBDIR)/,$(notdir $(INSTALL_LIB)))
+	rm -f $(addprefix $(DESTDIR)$(BINDIR)/,$(notdir $(INSTALL_BIN)))
+	rm -f $(addprefix $(DESTDIR)$(PKGCONFIGDIR)/,$(basename $(notdir $(INSTALL_PC))))
+	rm -rf $(addprefix $(DESTDIR),$(UNINSTALL_FILES))
 
 clean:
 	rm -rf $(BUILD)

@@ -93,4 +93,18 @@ $(LCMTYPES_PY): $(LCMTYPES_SRC) lcmtypes/build.mk
 lcmtypes: $(LCMTYPES_A) $(LCMTYPES_JAR) $(LCMTYPES_PY)
 BINS += $(LCMTYPES_A) $(LCMTYPES_JAR) $(LCMTYPES_PY)
 
+# make install: the C bindings (libskog_lcmtypes.a, headers under
+# include/skog/lcmtypes), the jar into $(JAVADIR), the Python package
+# skog into $(PYTHONDIR). skog-telemetry.pc points at all three.
+INSTALL_LIB     += $(LCMTYPES_A)
+INSTALL_TARGETS += install-lcmtypes
+UNINSTALL_FILES += $(JAVADIR)/skog_types.jar $(PYTHONDIR)/skog
+
+.PHONY: install-lcmtypes
+install-lcmtypes: $(LCMTYPES_STAMP) $(LCMTYPES_JAR) $(LCMTYPES_PY)
+	install -d $(DESTDIR)$(INCDIR)/skog/lcmtypes $(DESTDIR)$(JAVADIR) $(DESTDIR)$(PYTHONDIR)/skog
+	install -m 644 lcmtypes/skog_lcmtypes.h $(LCMTYPES_GEN_H) $(DESTDIR)$(INCDIR)/skog/lcmtypes/
+	install -m 644 $(LCMTYPES_JAR) $(DESTDIR)$(JAVADIR)/
+	install -m 644 $(LCMTYPES_DIR)/python/skog/*.py $(DESTDIR)$(PYTHONDIR)/skog/
+
 endif

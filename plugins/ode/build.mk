@@ -14,10 +14,17 @@ SKOG_ODE_SO   := $(BUILD)/lib/libskog_ode.so
 SKOG_ODE_SRC  := plugins/ode/ode_entry.c plugins/ode/ode_error.c plugins/ode/ode_instance.c \
                  plugins/ode/ode_step.c
 SKOG_ODE_OBJ  := $(patsubst plugins/ode/%.c,$(BUILD)/plugins/ode/%.o,$(SKOG_ODE_SRC))
-SKOG_ODE_HDR  := plugins/ode/skog_ode.h plugins/ode/ode_instance.h
+SKOG_ODE_HDR  := plugins/ode/skog_ode.h plugins/ode/skog_ode_heightfield.h plugins/ode/ode_instance.h
 SKOG_ODE_HOST := $(BUILD)/plugins/ode/example_host
 
 BINS += $(SKOG_ODE_SO) $(SKOG_ODE_HOST)
+
+# make install: the plug-in beside libskog (its rpath is $ORIGIN), its
+# header, skog-ode.pc, and the example host's source.
+INSTALL_LIB     += $(SKOG_ODE_SO)
+INSTALL_HEADERS += plugins/ode/skog_ode.h plugins/ode/skog_ode_heightfield.h
+INSTALL_PC      += plugins/ode/skog-ode.pc.in
+INSTALL_DATA    += examples:plugins/ode/example_host.c
 
 $(BUILD)/plugins/ode/%.o: plugins/ode/%.c $(SKOG_ODE_HDR) $(LIB_HDR)
 	@mkdir -p $(@D)

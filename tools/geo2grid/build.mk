@@ -76,6 +76,12 @@ $(G2G_BENCH): tests/bench/bench_geo2grid.sh $(G2G_BIN) $(G2G_SYNTH)
 
 BINS        += $(G2G_BIN) $(G2G_TEST) $(G2G_TEST_BOUND) $(G2G_SYNTH) $(G2G_TRACK_GRIDS) $(G2G_BENCH)
 TEST_PROGS  += $(G2G_TEST) $(G2G_TEST_BOUND)
+
+# make install: the tool, and the tracks (grids and the surveys they are
+# made from) into $(SKOG_DATADIR)/tracks.
+INSTALL_BIN  += $(G2G_BIN)
+INSTALL_DATA += $(foreach f,$(G2G_TRACK_GRIDS) $(wildcard tracks/*.job tracks/*.are tracks/*.options) \
+                  tracks/codes.txt tracks/README.md,tracks:$(f))
 BENCH_PROGS += $(G2G_BENCH)
 
 # The fuzz targets (tests/fuzz/fuzz_geo2grid_*.c) include the readers'

@@ -20,6 +20,7 @@ SL_HDR      := $(wildcard $(SL_DIR)/*.h) lcmtypes/skog_lcmtypes.h $(LCMTYPES_STA
 SKOG_LOG    := $(BUILD)/bin/skog-log
 
 BINS += $(SKOG_LOG)
+INSTALL_BIN += $(SKOG_LOG)
 
 $(SL_BUILD)/%.o: $(SL_DIR)/%.c $(SL_HDR) $(OUTSET_DIR)/outset.h
 	@mkdir -p $(@D)

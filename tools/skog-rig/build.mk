@@ -35,3 +35,4 @@ $(BUILD)/tests/test_rig_equilibrium $(BUILD)/tests/test_rig_dynamic: $(BUILD)/te
 	  -o $@ $(LDFLAGS_ALL) $(SKOG_RIG_LIBS) -lcmocka
 
 BINS += $(SKOG_RIG)
+INSTALL_BIN += $(SKOG_RIG)

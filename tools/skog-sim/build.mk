@@ -23,7 +23,8 @@ SKOG_TRACK        := $(BUILD)/bin/skog-track
 SKOG_SIM_SRC      := $(sort $(wildcard tools/skog-sim/*.c))
 SKOG_SIM_OBJ      := $(patsubst tools/skog-sim/%.c,$(BUILD)/tools/skog-sim/%.o,$(SKOG_SIM_SRC)) $(OUTSET_OBJ)
 SKOG_SIM_CORE_OBJ := $(filter-out $(BUILD)/tools/skog-sim/main.o,$(SKOG_SIM_OBJ))
-SKOG_SIM_HDR      := $(wildcard tools/skog-sim/*.h) plugins/ode/skog_ode.h $(OUTSET_DIR)/outset.h $(LIB_HDR)
+SKOG_SIM_HDR      := $(wildcard tools/skog-sim/*.h) plugins/ode/skog_ode.h plugins/ode/skog_ode_heightfield.h \
+                     $(OUTSET_DIR)/outset.h $(LIB_HDR)
 SKOG_SIM_ODE_LIBS := $(or $(ODE_PLUGIN_LIBS),$(shell pkg-config --libs ode 2>/dev/null),-lode)
 SKOG_SIM_CFLAGS   := -Itools/skog-sim -I$(OUTSET_DIR) -Iplugins/ode $(shell pkg-config --cflags ode 2>/dev/null) \
                      $(SKOG_SIM_TEL_CFLAGS)
@@ -32,6 +33,7 @@ SKOG_SIM_LIBS     := $(SKOG_SIM_TEL_LIBS) -L$(BUILD)/lib -lskog $(SKOG_SIM_ODE_L
 SKOG_SIM_PLUGIN   := $(or $(SKOG_ODE_SO),$(BUILD)/lib/libskog_ode.so)
 
 BINS += $(SKOG_SIM)
+INSTALL_BIN += $(SKOG_SIM)
 
 $(BUILD)/tools/skog-sim/%.o: tools/skog-sim/%.c $(SKOG_SIM_HDR)
 	@mkdir -p $(@D)

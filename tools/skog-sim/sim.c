@@ -103,11 +103,11 @@ int sim_create(const sim_config *cfg, sim **out, skog_error *err) {
 
 void sim_destroy(sim *s) {
   if (!s) return;
-  /* the plug-in's instance before the bodies it holds, the heightfield's
-   * geom (with the space) before its data */
+  /* the plug-in's instance before the bodies it holds, the heightfield
+   * (geom, then data) before the space it is in */
   if (s->plugin.handle) sim_plugin_unload(&s->plugin);
-  sim_world_free(s);
   sim_contact_free(s);
+  sim_world_free(s);
   for (int i = 0; i < MC_MAX_WHEELS; i++) skog_tyre_params_free(s->tyre[i]);
   skog_terrain_free(s->terrain);
   steer_free(&s->steer);

@@ -20,45 +20,10 @@
 #define ODE_WHEEL_K 4.0e5
 #define ODE_WHEEL_C 1.0e4
 
-static int set_err(skog_error *err, int code, const char *msg) {
-  if (err) {
-    err->code = code;
-    snprintf(err->message, sizeof err->message, "%s", msg);
-  }
-  return code;
-}
-
-static int heightfield(sim *s, skog_error *err) {
-  const skog_grid_desc *g = &s->grid;
-  size_t n = g->nx * g->ny;
-  s->hfheights = malloc(n * sizeof *s->hfheights);
-  if (!s->hfheights) return set_err(err, SKOG_ENOMEM, "out of memory for the ODE heightfield");
-  double zmin = 1e300, zmax = -1e300;
-  /* ODE's heightfield is Y-up with rows along its local z; rotated +90 deg
-   * about x, its local z points to world -y, so its row j is grid row
-   * ny-1-j */
-  for (size_t j = 0; j < g->ny; j++)
-    for (size_t i = 0; i < g->nx; i++) {
-      double z = g->z[(g->ny - 1 - j) * g->nx + i];
-      s->hfheights[j * g->nx + i] = z;
-      if (z < zmin) zmin = z;
-      if (z > zmax) zmax = z;
-    }
-  double width = (double)(g->nx - 1) * g->dx, depth = (double)(g->ny - 1) * g->dy;
-  s->hfdata = dGeomHeightfieldDataCreate();
-  dGeomHeightfieldDataBuildDouble(s->hfdata, s->hfheights, 0, width, depth, (int)g->nx, (int)g->ny,
-                                  1.0, 0.0, 1.0, 0);
-  dGeomHeightfieldDataSetBounds(s->hfdata, zmin, zmax);
-  s->ground = dCreateHeightfield(s->space, s->hfdata, 1);
-  dMatrix3 R;
-  dRFromAxisAndAngle(R, 1, 0, 0, SIM_PI / 2);
-  dGeomSetRotation(s->ground, R);
-  dGeomSetPosition(s->ground, g->x0 + width / 2, g->y0 + depth / 2, 0);
-  return SKOG_OK;
-}
-
 int sim_contact_setup(sim *s, skog_error *err) {
-  if (s->cfg.contact == SIM_CONTACT_ODE) return heightfield(s, err);
+  /* ODE's heightfield of the grid, as any ODE host would make it */
+  if (s->cfg.contact == SIM_CONTACT_ODE)
+    return skog_ode_heightfield_create(s->space, s->terrain, &s->hf, err);
   if (s->cfg.contact != SIM_CONTACT_SKOG) return SKOG_OK;
   int rc = sim_plugin_load(&s->plugin, s->cfg.plugin_path, err);
   if (rc) return rc;
@@ -82,7 +47,7 @@ static int wheel_of_geom(const sim *s, dGeomID g) {
 
 static void ode_contact(sim *s, dGeomID wheel_geom, int i) {
   dContact c[SIM_MAX_CONTACTS];
-  int n = dCollide(wheel_geom, s->ground, SIM_MAX_CONTACTS, &c[0].geom, sizeof c[0]);
+  int n = dCollide(wheel_geom, s->hf.geom, SIM_MAX_CONTACTS, &c[0].geom, sizeof c[0]);
   if (n <= 0) return;
   double h = s->cfg.dt, k = ODE_WHEEL_K / n, d = ODE_WHEEL_C / n;
   double mu = s->cfg.ode_mu > 0 ? s->cfg.ode_mu : s->mu0;
@@ -110,8 +75,8 @@ static void near_callback(void *data, dGeomID a, dGeomID b) {
   if (s->cfg.contact != SIM_CONTACT_ODE) return;
   /* the machine does not collide with itself; only wheels touch the ground */
   int ia = wheel_of_geom(s, a), ib = wheel_of_geom(s, b);
-  if (a == s->ground && ib >= 0) ode_contact(s, b, ib);
-  if (b == s->ground && ia >= 0) ode_contact(s, a, ia);
+  if (a == s->hf.geom && ib >= 0) ode_contact(s, b, ib);
+  if (b == s->hf.geom && ia >= 0) ode_contact(s, a, ia);
 }
 
 void sim_contact_collide(sim *s) {
@@ -187,9 +152,4 @@ void sim_tyre_output(const sim *s, int i, skog_tyre_output *o) {
   if (w->in_contact) o->flags |= SKOG_TYRE_CONTACT;
 }
 
-void sim_contact_free(sim *s) {
-  if (s->hfdata) dGeomHeightfieldDataDestroy(s->hfdata);
-  s->hfdata = NULL;
-  free(s->hfheights);
-  s->hfheights = NULL;
-}
+void sim_contact_free(sim *s) { skog_ode_heightfield_destroy(&s->hf); }

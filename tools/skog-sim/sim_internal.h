@@ -5,6 +5,7 @@
 #define SKOG_SIM_SIM_INTERNAL_H
 
 #include "sim.h"
+#include "skog_ode_heightfield.h"
 
 #define SIM_PI 3.14159265358979323846
 #define SIM_MAX_CONTACTS 16 /* per wheel and step, --contact ode */
@@ -41,9 +42,7 @@ struct sim {
   dJointID joint[MC_MAX_JOINTS];  /* NULL for fixed (merged) joints */
   dJointID wheel_joint[MC_MAX_WHEELS];
   dGeomID wheel_geom[MC_MAX_WHEELS];
-  dGeomID ground;              /* the heightfield of --contact ode */
-  dHeightfieldDataID hfdata;
-  double *hfheights;
+  skog_ode_heightfield hf;     /* the ground of --contact ode */
   int rear_body;               /* the body the drawbar pulls, -1 none */
 
   /* --contact ode: this step's contact joints and their feedback */

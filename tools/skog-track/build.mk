@@ -4,6 +4,7 @@
 
 SKOG_TRACK := $(BUILD)/bin/skog-track
 BINS += $(SKOG_TRACK)
+INSTALL_BIN += $(SKOG_TRACK)
 
 $(SKOG_TRACK): tools/skog-track/skog_track.c $(LIB_HDR) $(LIB_A) $(OUTSET_OBJ)
 	@mkdir -p $(@D)

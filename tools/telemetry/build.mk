@@ -32,6 +32,12 @@ TEL_DEMO_OBJ := $(TEL_BUILD)/demo_machine.o
 
 BINS += $(SKOG_TELEMETRY_A) $(TEL_DEMO) $(TEL_LISTEN)
 
+# make install: the module (skog-telemetry.pc) and its two programs.
+INSTALL_BIN     += $(TEL_DEMO) $(TEL_LISTEN)
+INSTALL_LIB     += $(SKOG_TELEMETRY_A)
+INSTALL_HEADERS += $(TEL_DIR)/skog_telemetry.h
+INSTALL_PC      += $(TEL_DIR)/skog-telemetry.pc.in
+
 $(TEL_BUILD)/%.o: $(TEL_DIR)/%.c $(TEL_HDR)
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) $(SKOG_TELEMETRY_INC) $(CFLAGS_ALL) -fPIC -c $< -o $@

@@ -4,6 +4,7 @@
 
 TERRAIN_DEMO := $(BUILD)/bin/skog-terrain-demo
 BINS += $(TERRAIN_DEMO)
+INSTALL_BIN += $(TERRAIN_DEMO)
 
 $(TERRAIN_DEMO): tools/terrain-demo/terrain_demo.c $(LIB_HDR) $(LIB_A)
 	@mkdir -p $(@D)

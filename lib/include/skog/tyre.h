@@ -42,7 +42,15 @@ SKOG_API int skog_tyre_create(const skog_tyre_params *params, skog_tyre **out, s
 SKOG_API void skog_tyre_reset(skog_tyre *tyre);
 SKOG_API void skog_tyre_free(skog_tyre *tyre);
 
-/* The wheel as the simulator knows it, world frame. */
+/* The wheel as the simulator knows it, world frame.
+ *
+ * Spin sign: the axis points to the wheel's LEFT, and a wheel rolling
+ * forward turns POSITIVELY about it (right-hand rule: the top of the tyre
+ * moves forward), angular_velocity = +(speed / rolling radius) * axis.
+ * A wheel driving along +x has axis (0, 1, 0) and angular_velocity
+ * (0, +V/R, 0). The opposite sign is a wheel spinning backwards: a host
+ * that holds it there gets slip below -1 and the full braking force
+ * (docs/embedding.md; docs/examples/tyre_host.c is a complete host). */
 typedef struct {
   size_t struct_size;
   double centre[3], axis[3];                /* axis: unit spin axis, to the wheel's left */
