@@ -26,7 +26,7 @@ for f in include/skog/skog.h include/skog/terrain.h include/skog/tyre.h include/
          lib/libskog.a lib/libskog.so lib/libskog.so.$major lib/libskog_ode.so \
          lib/libskog_telemetry.a lib/libskog_lcmtypes.a \
          lib/pkgconfig/skog.pc lib/pkgconfig/skog-ode.pc lib/pkgconfig/skog-telemetry.pc \
-         bin/geo2grid bin/skog-sim bin/skog-rig bin/skog-fit bin/skog-log bin/skog-track \
+         bin/geo2grid bin/skog-sim bin/skog-rig bin/skog-fit bin/skog-log bin/skog-track bin/skog-sweep \
          share/java/skog_types.jar share/skog/python/skog/tyre_forces_t.py \
          share/skog/machines/valmet840.machine share/skog/tyres/forestry_600_55_26.5_100kPa.tir \
          share/skog/tracks/track5.grid share/skog/examples/tyre_host.c \
@@ -97,4 +97,7 @@ PYTHONPATH=$(pc --variable=pythondir skog-telemetry) python3 -c 'import skog; sk
 "$root/bin/skog-sim" --machine "$root/share/skog/machines/valmet840.machine" \
   --track "$root/share/skog/tracks/track5.grid" --time 0.2 --settle 0.1 --quiet --summary sim.txt
 grep -q '^stopped' sim.txt || { cat sim.txt; fail "installed skog-sim wrote no summary"; }
+
+# 6. The installed skog-sweep finds its package beside itself.
+"$root/bin/skog-sweep" --help >/dev/null || fail "installed skog-sweep does not run"
 echo "ok: installed, relocated and used through pkg-config --define-prefix"

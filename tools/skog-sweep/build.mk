@@ -10,6 +10,17 @@ SKOG_SWEEP_LIB := $(patsubst tools/skog-sweep/%,$(BUILD)/lib/skog-sweep/%,$(SKOG
 
 BINS += $(SKOG_SWEEP)
 
+# make install: the launcher into bin, its package where it looks
+# (../lib/skog-sweep beside itself).
+INSTALL_BIN     += $(SKOG_SWEEP)
+INSTALL_TARGETS += install-skog-sweep
+UNINSTALL_FILES += $(LIBDIR)/skog-sweep
+
+.PHONY: install-skog-sweep
+install-skog-sweep: $(SKOG_SWEEP_LIB)
+	install -d $(DESTDIR)$(LIBDIR)/skog-sweep/skog_sweep
+	install -m 644 $(SKOG_SWEEP_LIB) $(DESTDIR)$(LIBDIR)/skog-sweep/skog_sweep/
+
 $(BUILD)/lib/skog-sweep/skog_sweep/%.py: tools/skog-sweep/skog_sweep/%.py
 	@mkdir -p $(@D)
 	cp $< $@
