@@ -40,9 +40,12 @@ int g2g_write_grid(const char *tmp, const g2g_result *r, double mu_default, cons
 /* The triangulated survey as an ADAMS 3D road (ids from 1, friction per
  * triangle: its own, else the mean of its vertices', else mu_default). */
 int g2g_write_adams(FILE *f, const g2g_result *r, double mu_default, const char *title);
-/* The grid as OpenCRG text, LDFI, reference line along x through a middle
- * row of nodes. */
-int g2g_write_crg(FILE *f, const g2g_result *r, const char *title);
+/* The grid as OpenCRG, reference line along x through a middle row of
+ * nodes, in format G2G_CRG_* (text LDFI or LRFI, binary KDBI or KRBI). */
+enum { G2G_CRG_LDFI = 0, G2G_CRG_LRFI = 1, G2G_CRG_KDBI = 2, G2G_CRG_KRBI = 3 };
+int g2g_write_crg(FILE *f, const g2g_result *r, const char *title, int format);
+/* G2G_CRG_* of a format's name ("KRBI"), or -1. */
+int g2g_crg_format(const char *name);
 /* One layer (0 z, 1 dzdx, 2 dzdy, 3 mu) as an ESRI ASCII grid, node-centred
  * (xllcenter, yllcenter), rows from north to south. */
 int g2g_write_esri(FILE *f, const g2g_result *r, int layer);

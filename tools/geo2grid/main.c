@@ -34,13 +34,14 @@ static const char usage[] =
     "  .xyz .txt .csv    x y z [mu] text\n"
     "  .rdf              ADAMS 3D road (METHOD '3D')\n"
     "  .obj              Wavefront OBJ triangle mesh\n"
-    "  .crg              OpenCRG text (LRFI, LDFI)\n"
+    "  .crg              OpenCRG, text or binary (LRFI, LDFI, KRBI, KDBI; curved roads)\n"
     "  .grid             Skog grid file\n"
     "\n"
     "Outputs (at least one):\n"
     "  -o, --output FILE      Skog grid file\n"
     "  --adams FILE           the triangulated survey as an ADAMS 3D road file\n"
-    "  --crg FILE             the grid as OpenCRG text (LDFI)\n"
+    "  --crg FILE             the grid as OpenCRG (text LDFI unless --crg-format)\n"
+    "  --crg-format F         LDFI, LRFI (text), KDBI or KRBI (binary, big-endian)\n"
     "  --esri PREFIX          ESRI ASCII grids PREFIX_z.asc, _dzdx, _dzdy, _mu\n"
     "  --png FILE             a hillshade preview\n"
     "\n"
@@ -89,7 +90,7 @@ typedef struct {
   const char *output, *adams, *crg, *esri, *png;
   const char **inputs;
   size_t ninputs;
-  int format, quiet, progress, obj_up_y, points_only;
+  int format, quiet, progress, obj_up_y, points_only, crg_format;
   const char *axis, *origin;
   g2g_options opt;
   g2g_geodimeter_opts geo;
@@ -282,7 +283,7 @@ static int parse(cli *c, int argc, char **argv, g2g_diag *d) {
     static const char *valued[] = {"-o", "--output", "--adams", "--crg", "--esri", "--png",
                                    "--cell", "--interp", "--smooth", "--outside", "--axis",
                                    "--origin", "--crop", "--format", "--units", "--friction",
-                                   "--friction-table", "--mu", "--obj-up", "--max-edge", "--overshoot", NULL};
+                                   "--friction-table", "--mu", "--obj-up", "--max-edge", "--overshoot", "--crg-format", NULL};
     int known = 0;
     for (int v = 0; valued[v]; v++) known |= !strcmp(name, valued[v]);
     if (!known) return fail("unknown option %s (geo2grid --help lists them)", a);
@@ -301,6 +302,9 @@ static int parse(cli *c, int argc, char **argv, g2g_diag *d) {
     } else if (!strcmp(name, "--mu")) {
       if (numbers(val, num, 1) != 1 || !(num[0] >= 0)) return fail("--mu: '%s' is not a friction value >= 0", val);
       c->opt.mu_default = num[0];
+    } else if (!strcmp(name, "--crg-format")) {
+      c->crg_format = g2g_crg_format(val);
+      if (c->crg_format < 0) return fail("--crg-format: '%s' is not LDFI, LRFI, KDBI or KRBI", val);
     } else if (!strcmp(name, "--overshoot")) {
       if (numbers(val, num, 1) != 1 || !(num[0] >= 0 && num[0] <= 10)) return fail("--overshoot: '%s' is not a fraction from 0 to 10", val);
       c->opt.overshoot = num[0] > 0 ? num[0] : -1;
@@ -436,7 +440,7 @@ static int write_outputs(const cli *c, const g2g_result *r, const char *prov, g2
     FILE *f = g2g_out_open(&out, c->crg, d);
     rc = !f;
     if (f) {
-      g2g_write_crg(f, r, "terrain grid written by geo2grid");
+      g2g_write_crg(f, r, "terrain grid written by geo2grid", c->crg_format);
       rc = g2g_out_close(f, c->crg, d);
     }
   }
