@@ -18,7 +18,7 @@ PACKAGES="build-essential pkg-config
   libcmocka-dev
   abigail-tools
   clang libclang-rt-14-dev
-  gnuplot-nox gdal-bin
+  gnuplot-nox gdal-bin libgdal-dev
   parallel slurm-wlm munge"
 
 missing=""

@@ -27,11 +27,14 @@ G2G_TEST_CRG := $(BUILD)/tests/test_geo2grid_crg
 G2G_SYNTH   := $(G2G_BUILD)/g2g_synth
 # Eigen's headers as system headers: their own warnings are not ours.
 G2G_EIGEN   := $(patsubst -I%,-isystem %,$(or $(shell pkg-config --cflags eigen3 2>/dev/null),-I/usr/include/eigen3))
-G2G_LIBS    := $(LIB_A) -lqhull_r $(LIB_LIBS) -lpthread
+# GDAL (Debian libgdal-dev) for raster inputs and --geotiff.
+G2G_GDAL_CFLAGS := $(or $(shell pkg-config --cflags gdal 2>/dev/null),-I/usr/include/gdal)
+G2G_GDAL_LIBS   := $(or $(shell pkg-config --libs gdal 2>/dev/null),-lgdal)
+G2G_LIBS    := $(LIB_A) -lqhull_r $(G2G_GDAL_LIBS) $(LIB_LIBS) -lpthread
 
 $(G2G_BUILD)/%.o: $(G2G_DIR)/%.c $(G2G_HDR) $(LIB_HDR)
 	@mkdir -p $(@D)
-	$(CC) $(CPPFLAGS) -I$(OUTSET_DIR) $(CFLAGS_ALL) -c $< -o $@
+	$(CC) $(CPPFLAGS) -I$(OUTSET_DIR) $(G2G_GDAL_CFLAGS) $(CFLAGS_ALL) -c $< -o $@
 
 $(G2G_BUILD)/%.o: $(G2G_DIR)/%.cpp $(G2G_HDR)
 	@mkdir -p $(@D)
@@ -91,4 +94,7 @@ INSTALL_DATA += $(foreach f,$(G2G_TRACK_GRIDS) $(wildcard tracks/*.job tracks/*.
 BENCH_PROGS += $(G2G_BENCH)
 
 # The fuzz targets (tests/fuzz/fuzz_geo2grid_*.c) include the readers'
-# sources; the top-level rule's -MMD rebuilds them when those change.
+# sources; the top-level rule's -MMD rebuilds them when those change. The
+# raster reader's target links GDAL.
+$(BUILD)/fuzz/fuzz_geo2grid_gdal: CPPFLAGS += $(G2G_GDAL_CFLAGS)
+$(BUILD)/fuzz/fuzz_geo2grid_gdal: LIB_LIBS += $(G2G_GDAL_LIBS)

@@ -56,6 +56,16 @@ int g2g_read_obj(const char *name, const char *data, size_t len, int up_y, g2g_m
  * becomes a point and every cell two triangles. */
 int g2g_read_crg(const char *name, const char *data, size_t len, g2g_mesh *out, g2g_diag *d);
 
+/* A single-band raster through GDAL (GeoTIFF, ESRI ASCII, ...): pixel
+ * centres as points, nodata and NaN as holes, two triangles a cell
+ * between pixels with data. *crs: the raster's CRS as WKT (malloc'd), or
+ * NULL when it has none. */
+int g2g_read_gdal(const char *path, g2g_mesh *out, char **crs, g2g_diag *d);
+/* The same from bytes in memory (through GDAL's /vsimem/; for the fuzz
+ * target); name's extension is kept, for the drivers that look at it. */
+int g2g_read_gdal_memory(const char *name, const void *data, size_t len, g2g_mesh *out,
+                         char **crs, g2g_diag *d);
+
 #ifdef __cplusplus
 }
 #endif

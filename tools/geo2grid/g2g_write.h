@@ -49,6 +49,11 @@ int g2g_crg_format(const char *name);
 /* One layer (0 z, 1 dzdx, 2 dzdy, 3 mu) as an ESRI ASCII grid, node-centred
  * (xllcenter, yllcenter), rows from north to south. */
 int g2g_write_esri(FILE *f, const g2g_result *r, int layer);
+/* The heights as a GeoTIFF (GDAL) at tmp (path names it in messages),
+ * nodes outside the survey as nodata, crs (WKT, may be NULL) as its CRS. */
+#define G2G_GEOTIFF_NODATA -9999.0
+int g2g_write_geotiff(const char *tmp, const char *path, const g2g_result *r, const char *crs,
+                      g2g_diag *d);
 /* A hillshade of the heights (light from the north-west, 45 degrees up)
  * as an 8-bit grey PNG, north (largest y) up. */
 int g2g_write_png(FILE *f, const g2g_result *r);

@@ -36,6 +36,9 @@ static const char usage[] =
     "  .obj              Wavefront OBJ triangle mesh\n"
     "  .crg              OpenCRG, text or binary (LRFI, LDFI, KRBI, KDBI; curved roads)\n"
     "  .grid             Skog grid file\n"
+    "  .tif .tiff .img .hgt .vrt .dem\n"
+    "                    a single-band elevation raster through GDAL (--format gdal\n"
+    "                    for any other that GDAL reads); nodata is outside\n"
     "\n"
     "Outputs (at least one):\n"
     "  -o, --output FILE      Skog grid file\n"
@@ -44,6 +47,8 @@ static const char usage[] =
     "  --crg-format F         LDFI, LRFI (text), KDBI or KRBI (binary, big-endian)\n"
     "  --esri PREFIX          ESRI ASCII grids PREFIX_z.asc, _dzdx, _dzdy, _mu\n"
     "  --png FILE             a hillshade preview\n"
+    "  --geotiff FILE         the heights as a GeoTIFF (GDAL): the input raster's CRS,\n"
+    "                         nodes outside the survey as nodata -9999\n"
     "\n"
     "Grid:\n"
     "  --cell M               node spacing in metres (0.02)\n"
@@ -68,7 +73,7 @@ static const char usage[] =
     "                         the frame's origin (default: the first --axis point)\n"
     "  --crop X0,X1,Y0,Y1     the grid's extent in the frame (default: the survey's box)\n"
     "Survey:\n"
-    "  --format F             geodimeter, xyz, adams, obj, crg or grid for every input\n"
+    "  --format F             geodimeter, xyz, adams, obj, crg, grid or gdal for every input\n"
     "  --units ANGLE[,DIST]   Geodimeter units over label 23: gon, dms (DDD.MMSS), deg,\n"
     "                         mil; m, ft\n"
     "  --friction CODE=MU[,CODE=MU...]\n"
@@ -83,11 +88,12 @@ static const char usage[] =
     "                         a progress bar on a terminal (default: for large inputs)\n"
     "  --help, --version\n";
 
-enum { FMT_AUTO, FMT_GEO, FMT_XYZ, FMT_ADAMS, FMT_OBJ, FMT_CRG, FMT_GRID };
-static const char *format_names[] = {"auto", "geodimeter", "xyz", "adams", "obj", "crg", "grid"};
+enum { FMT_AUTO, FMT_GEO, FMT_XYZ, FMT_ADAMS, FMT_OBJ, FMT_CRG, FMT_GRID, FMT_GDAL };
+static const char *format_names[] = {"auto", "geodimeter", "xyz", "adams", "obj", "crg", "grid", "gdal"};
 
 typedef struct {
-  const char *output, *adams, *crg, *esri, *png;
+  const char *output, *adams, *crg, *esri, *png, *geotiff;
+  char *crs; /* the CRS of a raster input (WKT), or NULL */
   const char **inputs;
   size_t ninputs;
   int format, quiet, progress, obj_up_y, points_only, crg_format;
@@ -127,6 +133,9 @@ static int format_of(const char *path, int forced) {
   if (ext_is(path, ".obj")) return FMT_OBJ;
   if (ext_is(path, ".crg")) return FMT_CRG;
   if (ext_is(path, ".grid")) return FMT_GRID;
+  if (ext_is(path, ".tif") || ext_is(path, ".tiff") || ext_is(path, ".img") ||
+      ext_is(path, ".hgt") || ext_is(path, ".vrt") || ext_is(path, ".dem"))
+    return FMT_GDAL;
   return FMT_AUTO;
 }
 
@@ -280,7 +289,7 @@ static int parse(cli *c, int argc, char **argv, g2g_diag *d) {
       snprintf(name, sizeof name, "%s", a);
       if (k + 1 < argc) val = argv[++k];
     }
-    static const char *valued[] = {"-o", "--output", "--adams", "--crg", "--esri", "--png",
+    static const char *valued[] = {"-o", "--output", "--adams", "--crg", "--esri", "--png", "--geotiff",
                                    "--cell", "--interp", "--smooth", "--outside", "--axis",
                                    "--origin", "--crop", "--format", "--units", "--friction",
                                    "--friction-table", "--mu", "--obj-up", "--max-edge", "--overshoot", "--crg-format", NULL};
@@ -294,6 +303,7 @@ static int parse(cli *c, int argc, char **argv, g2g_diag *d) {
     else if (!strcmp(name, "--crg")) c->crg = val;
     else if (!strcmp(name, "--esri")) c->esri = val;
     else if (!strcmp(name, "--png")) c->png = val;
+    else if (!strcmp(name, "--geotiff")) c->geotiff = val;
     else if (!strcmp(name, "--axis")) c->axis = val;
     else if (!strcmp(name, "--origin")) c->origin = val;
     else if (!strcmp(name, "--cell")) {
@@ -336,9 +346,9 @@ static int parse(cli *c, int argc, char **argv, g2g_diag *d) {
       c->opt.frame.cy1 = num[3];
     } else if (!strcmp(name, "--format")) {
       c->format = -1;
-      for (int f = 1; f <= FMT_GRID; f++)
+      for (int f = 1; f <= FMT_GDAL; f++)
         if (!strcmp(val, format_names[f])) c->format = f;
-      if (c->format < 0) return fail("--format: '%s' is not geodimeter, xyz, adams, obj, crg or grid", val);
+      if (c->format < 0) return fail("--format: '%s' is not geodimeter, xyz, adams, obj, crg, grid or gdal", val);
     } else if (!strcmp(name, "--units")) {
       if (parse_units(c, val)) return 2;
     } else if (!strcmp(name, "--friction")) {
@@ -353,7 +363,7 @@ static int parse(cli *c, int argc, char **argv, g2g_diag *d) {
     }
   }
   if (!c->ninputs) return fail("%s", "no input files (geo2grid --help)");
-  if (!c->points_only && !c->output && !c->adams && !c->crg && !c->esri && !c->png)
+  if (!c->points_only && !c->output && !c->adams && !c->crg && !c->esri && !c->png && !c->geotiff)
     return fail("%s", "no output: give -o FILE.grid (or --adams, --crg, --esri, --png)");
   return 0;
 }
@@ -373,6 +383,11 @@ static int read_inputs(cli *c, g2g_mesh *survey, g2g_names *names, char *desc, s
     int rc;
     if (fmt == FMT_GRID) {
       rc = g2g_read_grid(path, survey, d);
+    } else if (fmt == FMT_GDAL) {
+      char *crs = NULL;
+      rc = g2g_read_gdal(path, survey, &crs, d);
+      if (crs && !c->crs) c->crs = crs; /* the first raster's */
+      else free(crs);
     } else {
       char *data;
       size_t len;
@@ -417,6 +432,29 @@ static int print_points(const g2g_mesh *m, const g2g_names *names, double mu_def
   return ferror(stdout) ? 1 : 0;
 }
 
+/* The provenance with the raster input's CRS on one line (its WKT's line
+ * breaks and indentation folded). */
+static char *with_crs(char *prov, const char *crs, int track) {
+  size_t n = strlen(prov), m = strlen(crs);
+  char *s = realloc(prov, n + m + 96);
+  if (!s) {
+    free(prov);
+    return NULL;
+  }
+  char *o = s + n;
+  o += sprintf(o, "crs%s: ", track ? " (of the survey; the grid is in a track frame)" : "");
+  int blank = 0;
+  for (const char *p = crs; *p; p++) {
+    int sp = *p == '\n' || *p == '\r' || *p == ' ' || *p == '\t';
+    if (sp && blank) continue;
+    *o++ = sp ? ' ' : *p;
+    blank = sp;
+  }
+  *o++ = '\n';
+  *o = '\0';
+  return s;
+}
+
 static int write_outputs(const cli *c, const g2g_result *r, const char *prov, g2g_diag *d) {
   g2g_outputs out = {0};
   int rc = 0;
@@ -454,6 +492,11 @@ static int write_outputs(const cli *c, const g2g_result *r, const char *prov, g2
       g2g_write_esri(f, r, l);
       rc = g2g_out_close(f, path, d);
     }
+  }
+  if (!rc && c->geotiff) {
+    const char *tmp = g2g_out_reserve(&out, c->geotiff, d);
+    /* The raster's CRS holds for a grid in the survey's own frame only. */
+    rc = !tmp || g2g_write_geotiff(tmp, c->geotiff, r, c->opt.frame.track ? NULL : c->crs, d);
   }
   if (!rc && c->png) {
     FILE *f = g2g_out_open(&out, c->png, d);
@@ -517,6 +560,7 @@ int main(int argc, char **argv) {
     o += (size_t)snprintf(codes + o, sizeof codes - o, "%s%s %g", k ? ", " : "", c.codes.list[k].code,
                           c.codes.list[k].mu);
   prov = g2g_provenance(&r, &c.opt, inputs, codes);
+  if (prov && c.crs) prov = with_crs(prov, c.crs, c.opt.frame.track);
   if (!prov) {
     g2g_fail(&d, "out of memory");
     goto done;
@@ -535,5 +579,6 @@ done_ok:
   g2g_names_free(&names);
   g2g_codes_free(&c.codes);
   free(c.inputs);
+  free(c.crs);
   return rc;
 }
