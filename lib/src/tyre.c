@@ -305,6 +305,7 @@ static int step(skog_tyre *t, const skog_terrain *terrain, const sk_tyre_hook *h
   if (!wheel_finite(&w) || !(isfinite(dt) && dt > 0)) return SKOG_EINVAL;
   sk_wheel_frame f;
   if (!sk_wheel_frame_init(&f, &w)) return SKOG_EINVAL;
+  if (sk_tyre_bottomed(t, terrain, &f)) return SKOG_ERANGE;
 
   /* The states change only if the whole step succeeds. */
   double saved_s[SK_DISCS_MAX], saved_q[SK_DISCS_MAX];

@@ -133,6 +133,11 @@ int sk_wheel_frame_init(sk_wheel_frame *f, const skog_wheel_state *w);
 void sk_element_dir(const skog_tyre *t, const sk_wheel_frame *f, int i, double u[3]);
 void sk_disc_centre(const skog_tyre *t, const sk_wheel_frame *f, int j, double c[3]);
 
+/* --- tyre_bottom.c ------------------------------------------------------ */
+
+/* 1 when a disc centre is at or below the ground (the tyre has bottomed). */
+int sk_tyre_bottomed(const skog_tyre *t, const skog_terrain *terrain, const sk_wheel_frame *f);
+
 /* --- tyre_search.c ------------------------------------------------------ */
 
 /* Finds every element's deflection (§3) and fills t->defl, t->contact_of,

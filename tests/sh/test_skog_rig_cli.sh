@@ -112,4 +112,11 @@ for load in 25000 30000; do
     fail "at $load N the rig settled at $dd m, skog-rig static says $ds m"
   echo "load $load N: static $ds m, dynamic after 3 s $dd m"
 done
+# a deflection the tyre cannot take (the hub at the ground: the first
+# build wrote 1.9e-9 N at 0.7 m as data) is refused, for static and area
+for cmd in static area; do
+  expect 1 "$rig" $cmd --tyre "$tyre" --deflections 0.1,0.7 -o "$tmp/deep.csv" --no-png
+  grep -q "deflection 0.7 m is more than the tyre can take" "$tmp/err" || fail "$cmd 0.7 m: $(cat "$tmp/err")"
+  [ ! -e "$tmp/deep.csv" ] || fail "$cmd wrote a table with a bottomed row"
+done
 echo "test_skog_rig_cli: ok"

@@ -74,6 +74,11 @@ int rig_press_retyre(rig_press *p, const skog_tyre_params *params, skog_error *e
 
 int rig_press_at(rig_press *p, double delta, skog_tyre_output *out, skog_error *err) {
   if (!isfinite(delta)) return rig_fail(err, SKOG_EINVAL, "deflection is not finite");
+  /* deeper, the hub nears the ground and the tyre bottoms: no data */
+  if (delta > p->max_delta)
+    return rig_fail(err, SKOG_ERANGE,
+                    "deflection %.6g m is more than the tyre can take (at most %.3g m, 0.6 of its radius)",
+                    delta, p->max_delta);
   skog_wheel_state w = SKOG_WHEEL_STATE_INIT;
   w.centre[0] = p->x, w.centre[2] = p->z_touch - delta;
   skog_tyre_reset(p->tyre);

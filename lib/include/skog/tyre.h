@@ -80,7 +80,8 @@ typedef struct {
 
 /* Advances the tyre's states by dt (> 0) and computes the forces for the
  * wheel state. Invalid input (NULL, NaN, Inf, dt <= 0): SKOG_EINVAL with the
- * output zeroed. Never produces NaN. */
+ * output zeroed. A bottomed tyre (a disc centre at or below the ground):
+ * SKOG_ERANGE with the output zeroed, never a force. Never produces NaN. */
 SKOG_API int skog_tyre_step(skog_tyre *tyre, const skog_terrain *terrain,
                             const skog_wheel_state *wheel, double dt, skog_tyre_output *out);
 
