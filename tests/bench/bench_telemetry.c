@@ -86,9 +86,20 @@ int main(void) {
   /* Writing: 8-tyre SKOG_TYRES messages as fast as they go. */
   const int nmsg = 50000;
   skog_tyre_output out[8];
+  /* Every number a full-precision value, as a real run's are: CSV
+   * formatting costs by the digits (a log of zeros converts ten times
+   * faster than a skog-sim log). */
   for (int i = 0; i < 8; i++) {
     out[i] = (skog_tyre_output)SKOG_TYRE_OUTPUT_INIT;
-    out[i].fz = 20000 + i;
+    double *d[] = {&out[i].force[0], &out[i].force[1], &out[i].force[2], &out[i].moment[0],
+                   &out[i].moment[1], &out[i].moment[2], &out[i].fx, &out[i].fy, &out[i].fz,
+                   &out[i].mx, &out[i].my, &out[i].mz, &out[i].slip_ratio, &out[i].slip_angle,
+                   &out[i].deflection, &out[i].rolling_radius, &out[i].area_superellipse,
+                   &out[i].area_elements, &out[i].mean_pressure, &out[i].contact_point[0],
+                   &out[i].contact_point[1], &out[i].contact_point[2], &out[i].contact_normal[0],
+                   &out[i].contact_normal[1], &out[i].contact_normal[2]};
+    for (size_t k = 0; k < sizeof d / sizeof d[0]; k++) *d[k] = 20000.0 / (3.0 + (double)(i + k)) + 1e-3 / 7;
+    out[i].elements_in_contact = 35 + i;
   }
   skog_telemetry_options opt = SKOG_TELEMETRY_OPTIONS_INIT;
   opt.url = flood;

@@ -59,7 +59,7 @@ expect 1 "$sim" --machine "$m" --track "$tmp/flat.grid" --plugin "$tmp/nothing.s
 expect 0 "$sim" --machine "$m" --track "$tmp/flat.grid" --speed 0 --time 0.2 --csv "$tmp/run.csv" \
   --summary "$tmp/run.txt" --quiet
 head -n 1 "$tmp/run.csv" | grep -q '^time_s,distance_m,' || fail "CSV header"
-[ "$(wc -l <"$tmp/run.csv")" -eq 21 ] || fail "CSV rows: $(wc -l <"$tmp/run.csv"), expected 1 + 20"
+[ "$(wc -l <"$tmp/run.csv")" -eq 22 ] || fail "CSV rows: $(wc -l <"$tmp/run.csv"), expected a header, t = 0 and 20"
 grep -q '^weight_N ' "$tmp/run.txt" || fail "summary"
 [ ! -s "$tmp/out" ] || fail "--quiet printed something"
 

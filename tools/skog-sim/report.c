@@ -26,6 +26,17 @@ void run_write_summary(FILE *f, const sim *s, const sim_config *cfg, const run_r
   fprintf(f, "mass_kg             %.1f\n", a->total_mass);
   fprintf(f, "weight_N            %.1f\n", a->total_mass * g);
   fprintf(f, "start_m             %.3f %.3f %.3f (machine origin)\n", s->origin[0], s->origin[1], s->origin[2]);
+  long start_steps;
+  double start_speed;
+  sim_start_info(s, &start_steps, &start_speed);
+  if (start_steps)
+    fprintf(f, "start               at rest: %ld steps of relaxation, then the fastest body at %.1e m/s\n",
+            start_steps, start_speed);
+  else
+    fprintf(f, "start               %s %.3f m above the ground\n", cfg->contact == SIM_CONTACT_NONE ? "held" : "dropped",
+            cfg->drop + 0.002);
+  fprintf(f, "start_sum_fz_N      %.1f (tyre frames; world vertical %.1f)\n", r->start_sum_fz,
+          r->start_sum_vertical);
   fprintf(f, "heading_deg         %.3f\n", s->cfg.heading * 180 / SIM_PI);
   fprintf(f, "speed_mps           %.3f\n", cfg->speed);
   fprintf(f, "dt_s                %.6g\n", cfg->dt);

@@ -45,7 +45,7 @@ static void csv_header(FILE *f, const sim *s, const run_angle_stats *a) {
                                      "area_superellipse_m2", "area_elements_m2", "pressure_Pa", "omega_radps"};
   for (int i = 0; i < m->nwheels; i++)
     for (size_t c = 0; c < sizeof cols / sizeof cols[0]; c++) fprintf(f, ",%s_%s", m->wheels[i].name, cols[c]);
-  fprintf(f, ",sum_fz_N,energy_J,clearance_m\n");
+  fprintf(f, ",sum_fz_N,sum_vertical_N,energy_J,clearance_m\n");
 }
 
 static void csv_row(FILE *f, const sim *s, const run_angle_stats *a, double clearance) {
@@ -56,15 +56,15 @@ static void csv_row(FILE *f, const sim *s, const run_angle_stats *a, double clea
           pos[0], pos[1], pos[2], rpy[0] * DEG, rpy[1] * DEG, rpy[2] * DEG);
   for (int k = 0; k < a->njoint; k++) fprintf(f, ",%.5f", sim_joint_angle(s, a->joint[k], a->axis[k]) * DEG);
   if (m->steering.present) fprintf(f, ",%.5f", sim_steer_setpoint(s) * DEG);
-  double sum = 0;
+  double sum = 0, vertical = 0;
   for (int i = 0; i < m->nwheels; i++) {
     sim_wheel_out w;
     sim_wheel(s, i, &w);
-    sum += w.fz;
+    sum += w.fz, vertical += w.fz_world;
     fprintf(f, ",%.3f,%.3f,%.3f,%.6f,%.5f,%.6f,%.6f,%.6f,%.1f,%.5f", w.fz, w.fx, w.fy, w.slip,
             w.slip_angle * DEG, w.deflection, w.area_superellipse, w.area_elements, w.pressure, w.omega);
   }
-  fprintf(f, ",%.3f,%.3f,%.5f\n", sum, sim_energy(s), clearance);
+  fprintf(f, ",%.3f,%.3f,%.3f,%.5f\n", sum, vertical, sim_energy(s), clearance);
 }
 
 static int keep_row(run_result *r, const sim *s) {
@@ -125,7 +125,9 @@ int run_simulation(sim *s, const run_options *o, run_result *r, skog_error *err)
   angles_setup(s, &r->angles);
   r->min_clearance = 1e300;
   const sim_config *cfg = &s->cfg;
-  r->stats_from = cfg->settle;
+  /* The machine starts at rest (sim_start.c): the statistics exclude
+   * nothing, and agree with skog-log stats over the run's log. */
+  r->stats_from = 0;
   double tmax = o->time_limit;
   if (tmax <= 0 && o->distance_limit <= 0) {
     if (cfg->speed == 0) {
@@ -150,6 +152,18 @@ int run_simulation(sim *s, const run_options *o, run_result *r, skog_error *err)
   if (o->lcm_url && sim_publish_open(o->lcm_url, s, &pub, err)) {
     if (csv.f) outfile_abandon(&csv);
     return err ? err->code : SKOG_EIO;
+  }
+  for (int i = 0; i < sim_wheel_count(s); i++) {
+    sim_wheel_out w;
+    sim_wheel(s, i, &w); /* t = 0: what the start left (zero when dropped) */
+    r->start_sum_fz += w.fz, r->start_sum_vertical += w.fz_world;
+  }
+  if (csv.f) csv_row(csv.f, s, &r->angles, sim_clearance(s));
+  if (keep_row(r, s)) {
+    if (csv.f) outfile_abandon(&csv);
+    sim_publish_close(pub, 0, NULL);
+    if (err) err->code = SKOG_ENOMEM, snprintf(err->message, sizeof err->message, "out of memory");
+    return SKOG_ENOMEM;
   }
   double w0 = wall(), next_progress = 1;
   int rc = SKOG_OK;

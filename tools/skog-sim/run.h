@@ -19,7 +19,7 @@ typedef struct {
   int progress;           /* 1: a progress line on stderr */
 } run_options;
 
-/* Per wheel, over the statistics window (after settling). */
+/* Per wheel, over every step of the run. */
 typedef struct {
   double peak_fz, sum_fz, peak_fx, sum_fx, peak_fy, sum_pressure, sum_area, sum_slip;
   long n, n_contact;
@@ -42,6 +42,7 @@ typedef struct {
   run_angle_stats angles;
   double min_clearance;
   double final_sum_fz;
+  double start_sum_fz, start_sum_vertical; /* at t = 0: tyre frames, world vertical */
   double wall_seconds;
   /* for the plots: distance and each angle at every CSV row */
   size_t nrows, cap;

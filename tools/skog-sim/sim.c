@@ -14,7 +14,7 @@ void sim_config_default(sim_config *c) {
   c->contact = SIM_CONTACT_SKOG;
   c->solver = SIM_SOLVER_STEP;
   c->dt = 0.001;
-  c->settle = 1.0;
+  c->settle = 0.0;
 }
 
 const char *sim_contact_name(int contact) {
@@ -93,6 +93,7 @@ int sim_create(const sim_config *cfg, sim **out, skog_error *err) {
   }
   if (!rc) rc = sim_world_build(s, err);
   if (!rc) rc = sim_contact_setup(s, err);
+  if (!rc && cfg->contact != SIM_CONTACT_NONE && cfg->drop == 0) rc = sim_start_at_rest(s, err);
   if (rc) {
     sim_destroy(s);
     return rc;

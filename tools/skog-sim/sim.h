@@ -50,6 +50,7 @@ void sim_config_default(sim_config *c);
 /* What one wheel reports after a step, whatever the contact. */
 typedef struct {
   double fx, fy, fz;       /* N, tyre frame (ISO 8855) */
+  double fz_world;         /* N, the ground's force on the wheel, world z (vertical) */
   double slip, slip_angle; /* -, rad */
   double deflection;       /* m */
   double area_superellipse, area_elements; /* m^2 */
@@ -100,6 +101,9 @@ int sim_at_edge(const sim *s);
 double sim_steer_setpoint(const sim *s);
 /* Seconds spent so far in the tyre forces and in ODE (collision + step). */
 void sim_timing(const sim *s, double *tyre_s, double *ode_s, long *steps);
+/* How the run started (sim_start.c): the steps of the solve for the rest
+ * pose and the fastest body then (0, 0: not solved, --drop or no ground). */
+void sim_start_info(const sim *s, long *steps, double *fastest);
 const char *sim_contact_name(int contact);
 const char *sim_plugin_name(const sim *s); /* "" without the plug-in */
 

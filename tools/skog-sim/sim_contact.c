@@ -102,7 +102,7 @@ void sim_contact_wheel(const sim *s, int i, sim_wheel_out *out) {
   if (s->cfg.contact == SIM_CONTACT_SKOG) {
     skog_tyre_output o = SKOG_TYRE_OUTPUT_INIT;
     if (s->plugin.api->output(s->plugin.inst, s->plugin.index[i], &o) != SKOG_OK) return;
-    out->fx = o.fx, out->fy = o.fy, out->fz = o.fz;
+    out->fx = o.fx, out->fy = o.fy, out->fz = o.fz, out->fz_world = o.force[2];
     out->slip = o.slip_ratio, out->slip_angle = o.slip_angle;
     out->deflection = o.deflection;
     out->area_superellipse = o.area_superellipse, out->area_elements = o.area_elements;
@@ -123,7 +123,7 @@ void sim_contact_wheel(const sim *s, int i, sim_wheel_out *out) {
   dBodyVectorToWorld(wb, s->machine.wheels[i].axis[0], s->machine.wheels[i].axis[1],
                      s->machine.wheels[i].axis[2], a);
   tyre_frame(a, x, y);
-  out->fx = sim_dot(F, x), out->fy = sim_dot(F, y), out->fz = F[2];
+  out->fx = sim_dot(F, x), out->fy = sim_dot(F, y), out->fz = F[2], out->fz_world = F[2];
   out->deflection = s->contact_depth[i];
   out->in_contact = n;
   /* slip as the Skog tyre defines it, from the rolling radius r0 - depth */

@@ -21,7 +21,7 @@ static double clamp(double v, double lo, double hi) { return v < lo ? lo : v > h
 static void speed_control(sim *s) {
   const mc_driveline *d = &s->machine.driveline;
   double dt = s->cfg.dt;
-  int drive = s->cfg.speed != 0 && s->t >= s->cfg.settle;
+  int drive = !s->starting && s->cfg.speed != 0 && s->t >= s->cfg.settle;
   double omega = 0, fmax = d->brake_torque;
   if (drive) {
     double step = d->max_acceleration * dt;

@@ -69,6 +69,9 @@ struct sim {
   double t, distance;
   double tyre_seconds, ode_seconds;
   double heading[2];           /* unit: the initial heading in the ground plane */
+  int starting;                /* 1 while sim_start_at_rest solves the start: brakes on */
+  long start_steps;            /* steps that solve took (0: none, --drop) */
+  double start_speed;          /* the fastest body when it stopped, m/s or rad/s */
   double origin[3];            /* the machine frame's origin at the start, world */
 };
 
@@ -85,6 +88,9 @@ int sim_contact_setup(sim *s, skog_error *err);
 void sim_contact_collide(sim *s);
 void sim_contact_wheel(const sim *s, int i, sim_wheel_out *out);
 void sim_contact_free(sim *s); /* the heightfield's data: after the space */
+
+/* sim_start.c: the static equilibrium before t = 0 */
+int sim_start_at_rest(sim *s, skog_error *err);
 
 /* sim_control.c */
 void sim_control_apply(sim *s);
