@@ -635,6 +635,47 @@ static void test_csv_variable_arrays(void **state) {
   free(o.b);
 }
 
+/* plot's lines carry the run's tyre names ("fz[1] rear") and its y axis
+ * the fields with their units; without a run message the names stay. */
+static void test_plot_labels(void **state) {
+  (void)state;
+  sl_registry reg;
+  assert_int_equal(sl_registry_init(&reg), 0);
+  bytes o;
+  memset(&o, 0, sizeof o);
+  char *names[2] = {"front", "rear"};
+  skog_run_info_t r = {99, "skog 0.1.0", "valmet840", "skog", 0.001, 0, 0, 20, 2, names};
+  int size = skog_run_info_t_encoded_size(&r);
+  uint8_t *b = malloc((size_t)size);
+  assert_int_equal(skog_run_info_t_encode(b, 0, size, &r), size);
+  record(&o, 0, 100, "SKOG_RUN", b, (size_t)size);
+  free(b);
+  size_t without_run = o.n;
+  tyres_msg t;
+  make_tyres(&t, 2, 7);
+  record(&o, 1, 101, "SKOG_TYRES", t.enc, (size_t)t.size);
+  bytes only = {NULL, 0, 0};
+  put(&only, o.b + without_run, o.n - without_run);
+  sl_ctx ctx = {NULL, NULL, &reg, "test.lcm", ""};
+  const char *fields[] = {"fz", "slip_ratio"};
+  sl_plot_data pd;
+  assert_int_equal(sl_plot_collect(&ctx, o.b, o.n, "SKOG_TYRES", fields, 2, SL_AGAINST_TIME, &pd), 0);
+  assert_int_equal(pd.ncols, 4);
+  assert_string_equal(pd.names[0], "fz[0] front");
+  assert_string_equal(pd.names[1], "fz[1] rear");
+  assert_string_equal(pd.names[3], "slip_ratio[1] rear");
+  assert_string_equal(pd.ylabel, "fz (N), slip_ratio (-)");
+  sl_plot_data_free(&pd);
+  assert_int_equal(sl_plot_collect(&ctx, only.b, only.n, "SKOG_TYRES", fields, 1, SL_AGAINST_TIME, &pd), 0);
+  assert_string_equal(pd.names[1], "fz[1]");
+  assert_string_equal(pd.ylabel, "fz (N)");
+  sl_plot_data_free(&pd);
+  free(t.enc);
+  free(only.b);
+  free(o.b);
+  sl_registry_free(&reg);
+}
+
 static void test_format(void **state) {
   (void)state;
   char b[40];
@@ -667,6 +708,7 @@ int main(void) {
       cmocka_unit_test(test_log_garbage_and_bad_lengths),
       cmocka_unit_test(test_commands_on_damage),
       cmocka_unit_test(test_csv_variable_arrays),
+      cmocka_unit_test(test_plot_labels),
       cmocka_unit_test(test_format),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -118,7 +118,11 @@ typedef struct {
   char **names;            /* ncols column names */
   double *x, *y;           /* rows; y is rows x ncols */
   int sim_clock;           /* x is simulated time (else seconds of log time) */
+  char ylabel[256];        /* the fields drawn and their units: "fz (N)" */
 } sl_plot_data;
+/* The unit of a field of the skog types ("N", "m/s", "-"), or NULL
+ * (sl_units.c). */
+const char *sl_field_unit(const char *field);
 int sl_plot_collect(sl_ctx *ctx, const uint8_t *buf, size_t len, const char *channel,
                     const char *const *fields, size_t nfields, int against, sl_plot_data *pd);
 void sl_plot_data_free(sl_plot_data *pd);

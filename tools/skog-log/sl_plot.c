@@ -78,6 +78,82 @@ static int choose(sl_ctx *ctx, const sl_layout *l, const char *const *fields, si
   return 0;
 }
 
+/* The y axis: each field drawn once, with its unit. */
+static void y_label(const sl_type *t, const sl_layout *l, const int32_t *slot, sl_plot_data *pd) {
+  size_t used = 0;
+  pd->ylabel[0] = 0;
+  for (int f = 0; f < t->nfields; f++) {
+    int drawn = 0;
+    for (uint64_t c = 0; c < l->ncolumns && !drawn; c++) drawn = slot[c] >= 0 && sl_layout_field(l, c) == f;
+    if (!drawn) continue;
+    const char *unit = sl_field_unit(t->fields[f].name);
+    int n = snprintf(pd->ylabel + used, sizeof pd->ylabel - used, "%s%s%s%s%s", used ? ", " : "",
+                     t->fields[f].name, unit ? " (" : "", unit ? unit : "", unit ? ")" : "");
+    if (n < 0 || (size_t)n >= sizeof pd->ylabel - used) break;
+    used += (size_t)n;
+  }
+}
+
+/* The run's tyre names (skog.run_info_t's tyre_names), the first such
+ * message in the log. */
+#define PLOT_MAX_TYRES 64
+typedef struct {
+  char name[PLOT_MAX_TYRES][48];
+  int n;
+} tyre_names;
+
+static int grab_name(void *user, uint64_t column, const sl_field *f, const sl_value *v) {
+  (void)column;
+  tyre_names *tn = user;
+  if (v->prim == SL_STRING && strcmp(f->name, "tyre_names") == 0 && tn->n < PLOT_MAX_TYRES) {
+    size_t len = v->len < sizeof tn->name[0] - 1 ? v->len : sizeof tn->name[0] - 1;
+    memcpy(tn->name[tn->n], v->s, len);
+    tn->name[tn->n++][len] = 0;
+  }
+  return 0;
+}
+
+static void find_tyre_names(sl_ctx *ctx, const uint8_t *buf, size_t len, tyre_names *tn) {
+  tn->n = 0;
+  const sl_type *run = sl_registry_find_name(ctx->reg, "skog.run_info_t");
+  if (!run) return;
+  sl_log log;
+  sl_log_init(&log, buf, len);
+  sl_record r;
+  sl_issue is;
+  int k;
+  char why[128];
+  while ((k = sl_log_next(&log, &r, &is)) != SL_END) {
+    if (k != SL_RECORD || r.data_len < 8 || (int64_t)sl_be64(r.data) != run->fingerprint) continue;
+    tn->n = 0;
+    if (sl_walk(run, r.data, r.data_len, NULL, grab_name, tn, why, sizeof why) == 0) return;
+    tn->n = 0;
+  }
+}
+
+/* "fz[3]" of a per-tyre array becomes "fz[3] rr1", the run's name of tyre 3. */
+static int name_tyres(sl_ctx *ctx, const uint8_t *buf, size_t len, const sl_layout *l,
+                      const int32_t *slot, sl_plot_data *pd) {
+  const sl_type *t = l->type;
+  tyre_names tn;
+  find_tyre_names(ctx, buf, len, &tn);
+  if (tn.n == 0) return 0;
+  for (uint64_t c = 0; c < l->ncolumns; c++) {
+    int f = sl_layout_field(l, c);
+    if (slot[c] < 0 || f < 0 || t->fields[f].ndim != 1 || t->fields[f].dim_field[0] < 0) continue;
+    const char *dim = t->fields[t->fields[f].dim_field[0]].name;
+    if (strcmp(dim, "ntyres") != 0 && strcmp(dim, "nwheels") != 0) continue;
+    uint64_t i = c - sl_layout_column(l, f, 0);
+    if (i >= (uint64_t)tn.n) continue;
+    char *old = pd->names[slot[c]], *named = malloc(strlen(old) + strlen(tn.name[i]) + 2);
+    if (!named) return fail(ctx, "out of memory", NULL);
+    sprintf(named, "%s %s", old, tn.name[i]);
+    free(old);
+    pd->names[slot[c]] = named;
+  }
+  return 0;
+}
+
 int sl_plot_collect(sl_ctx *ctx, const uint8_t *buf, size_t len, const char *channel,
                     const char *const *fields, size_t nfields, int against, sl_plot_data *pd) {
   memset(pd, 0, sizeof *pd);
@@ -109,6 +185,8 @@ int sl_plot_collect(sl_ctx *ctx, const uint8_t *buf, size_t len, const char *cha
     for (uint64_t k = 0; !rc && k < lay->ncolumns; k++) slot[k] = -1;
   }
   if (!rc) rc = choose(ctx, lay, fields, nfields, slot, pd);
+  if (!rc) rc = name_tyres(ctx, buf, len, lay, slot, pd);
+  if (!rc) y_label(c->type, lay, slot, pd);
   if (!rc && !(row = malloc(pd->ncols * sizeof *row))) rc = fail(ctx, "out of memory", NULL);
   if (!rc) pd->sim_clock = against == SL_AGAINST_TIME && c->type->utime_field >= 0;
 
@@ -205,6 +283,8 @@ int sl_plot_write(sl_ctx *ctx, const sl_plot_data *pd, int against, const char *
   quoted(g, against == SL_AGAINST_DISTANCE ? "distance (m)"
             : pd->sim_clock               ? "simulated time (s)"
                                           : "log time (s)");
+  fputs("\nset ylabel ", g);
+  quoted(g, pd->ylabel);
   fputs("\nset title ", g);
   quoted(g, title ? title : "");
   fputs("\n$data << EOD\n", g);
