@@ -94,6 +94,7 @@ int sim_create(const sim_config *cfg, sim **out, skog_error *err) {
   if (!rc) rc = sim_world_build(s, err);
   if (!rc) rc = sim_contact_setup(s, err);
   if (!rc && cfg->contact != SIM_CONTACT_NONE && cfg->drop == 0) rc = sim_start_at_rest(s, err);
+  if (!rc) sim_guard_start(s);
   if (rc) {
     sim_destroy(s);
     return rc;
@@ -126,11 +127,13 @@ int sim_step(sim *s, skog_error *err) {
   sim_control_apply(s);
   double t0 = now();
   if (s->plugin.inst && s->plugin.api->step(s->plugin.inst, s->cfg.dt) != SKOG_OK) {
+    skog_error why = {SKOG_EINVAL, "the plug-in's step failed"};
     if (s->plugin.api->last_error && s->plugin.api->struct_size >= sizeof *s->plugin.api)
-      s->plugin.api->last_error(s->plugin.inst, err);
-    else
-      fail(err, SKOG_EINVAL, "the plug-in's step failed%s%s", "", "");
-    return err ? err->code : SKOG_EINVAL;
+      s->plugin.api->last_error(s->plugin.inst, &why);
+    char when[32];
+    snprintf(when, sizeof when, "%.4f", s->t);
+    fail(err, why.code, "at t = %s s: %.200s", when, why.message);
+    return why.code;
   }
   double t1 = now();
   sim_contact_collide(s);
@@ -153,7 +156,7 @@ int sim_step(sim *s, skog_error *err) {
     snprintf(when, sizeof when, "%.4f", s->t);
     return fail(err, SKOG_ERANGE, "the simulation diverged at t = %s s (try a smaller --dt)%s", when, "");
   }
-  return SKOG_OK;
+  return sim_guard_check(s, err);
 }
 
 /* --- state ------------------------------------------------------------------ */

@@ -65,6 +65,7 @@ struct sim {
   double steer_ref;            /* articulation set point after the rate limit, rad */
 
   /* state */
+  double start_height[MC_MAX_BODIES]; /* each body's height above the ground at the start (sim_guard.c) */
   long steps;
   double t, distance;
   double tyre_seconds, ode_seconds;
@@ -103,5 +104,13 @@ void sim_plugin_unload(sim_plugin *p);
 static inline double sim_dot(const double a[3], const double b[3]) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
+
+/* --- sim_guard.c: divergence ------------------------------------------------ */
+
+/* Records where the bodies start. */
+void sim_guard_start(sim *s);
+/* SKOG_ERANGE, naming the time, the body and the bound, when a body moves,
+ * turns or rises beyond anything a forwarder does. */
+int sim_guard_check(sim *s, skog_error *err);
 
 #endif

@@ -1,0 +1,30 @@
+#!/bin/sh
+# A blown-up run is a failure (docs/skog-sim.md): skog-sim stops with exit
+# 1 and one line naming when and what (the body and the bound), never a
+# normal summary. Two ways to blow it up within the accepted values: a
+# radial damping of 1e7 N s/m at dt = 1 ms (6 GJ and -106 m/s in 10 ms,
+# status 0, on the first build), and a drive with the largest torque and
+# speed gains the machine file accepts (24 GJ, status 0).
+set -eu
+top=$(cd "$(dirname "$0")/../.." && pwd)
+b=${BUILD:-$top/build}
+sim=$b/bin/skog-sim
+cli_tool=skog-sim
+. "$top/tests/sh/cli_lib.sh"
+
+"$b/bin/skog-track" flat -o "$tmp/flat.grid" --length 30 --width 6 --cell 0.1
+m=$top/machines/valmet840.machine
+diverges() {
+  expect 1 "$sim" --track "$tmp/flat.grid" --time 5 --summary "$tmp/summary.txt" "$@"
+  grep -Eq "^skog-sim: the simulation diverged at t = [0-9.]+ s: [a-z_0-9]+ (moves|turns|rose)" "$tmp/err" ||
+    fail "not named: $(cat "$tmp/err")"
+  [ ! -e "$tmp/summary.txt" ] || fail "a diverged run wrote its summary"
+}
+diverges --machine "$m" --tyre-set C_RADIAL=1e7
+mkdir "$tmp/machines"
+sed 's/^max_wheel_torque .*/max_wheel_torque = 1e7/; s/^speed_kp .*/speed_kp = 1000/; s/^speed_ki .*/speed_ki = 1000/' \
+  "$m" >"$tmp/machines/wild.machine"
+grep -q '^speed_ki = 1000' "$tmp/machines/wild.machine" || fail "the machine file changed its keys"
+ln -s "$top/tyres" "$tmp/tyres"
+diverges --machine "$tmp/machines/wild.machine"
+echo "ok: diverged runs fail, naming when and what"
