@@ -74,4 +74,11 @@ for p in 100 200 300; do
   "$rig" static --tyre "$tmp/fit$p.tir" --loads 30000 -o - --quiet >/dev/null || fail "$p kPa: the fitted tyre does not load"
   sed -n 's/^  s = \([^ ]*\).*/  '"$p"' kPa: s = \1/p' "$tmp/out"
 done
+# forces of 1e300 kN: a "converged" fit of rank 0 was written with status 0
+awk -F, '/^[0-9]/ { printf "%s,%se300\n", $1, $2; next } { print }' \
+  "$m/forestry_600_55_26.5_100kPa_flat.csv" >"$tmp/huge.csv"
+grep -q '^10,1.53e300$' "$tmp/huge.csv" || fail "the huge table was not made"
+expect 1 "$fit" --data "$tmp/huge.csv" -o "$tmp/huge.tir" --no-png --quiet
+grep -q "spring fit is rank-deficient (rank 0 of 2 keys" "$tmp/err" || fail "huge forces: $(cat "$tmp/err")"
+[ ! -e "$tmp/huge.tir" ] || fail "a rank-deficient fit was written"
 echo "test_skog_fit_tables: ok"

@@ -465,10 +465,23 @@ int main(int argc, char **argv) {
     return error_exit(1, with_p->path + ": pressure: " + e.message);
   if (!quiet)
     for (const Fit &fit : fits) report(fit);
-  for (const Fit &fit : fits)
+  for (const Fit &fit : fits) {
+    const std::string what = fit.kind == Kind::Force ? "spring" : "area";
     if (!fit.lm.converged)
-      return error_exit(1, std::string(fit.kind == Kind::Force ? "spring" : "area") +
-                               " fit did not converge (" + fit.lm.stop + "): nothing written");
+      return error_exit(1, what + " fit did not converge (" + fit.lm.stop + "): nothing written");
+    // A "converged" fit the data do not determine (rank below the keys) or
+    // whose numbers are not finite is no fit: forces of 1e300 kN gave rank
+    // 0, residual 100 % and a NaN correlation, and were written.
+    const int nkeys = int(fit.keys.size());
+    if (fit.lm.rank < nkeys)
+      return error_exit(1, what + " fit is rank-deficient (rank " + std::to_string(fit.lm.rank) + " of " +
+                               std::to_string(nkeys) + " keys: the data do not determine them; fit fewer "
+                               "keys with --fit): nothing written");
+    bool finite = std::isfinite(fit.lm.cost) && fit.lm.cov.allFinite();
+    for (size_t k = 0; k < fit.value.size(); k++)
+      finite = finite && std::isfinite(fit.value[k]) && std::isfinite(fit.stderr_[k]);
+    if (!finite) return error_exit(1, what + " fit is not finite (a value, its error or the residual): nothing written");
+  }
 
   // Outputs: every one to a temporary, all renamed at the end.
   outfile tir, res;
