@@ -83,4 +83,8 @@ for which in front rear; do
     fail "$which bogie plot is not a PNG"
 done
 [ -z "$(ls "$tmp" | grep tmp)" ] || fail "temporary files left by --plot: $(ls "$tmp")"
+# --time shorter than --settle: the summary says no drive was measured
+expect 0 "$sim" --machine "$m" --track "$tmp/flat.grid" --time 0.2 --settle 1 --summary "$tmp/settle.txt" --quiet
+grep -q '^drive  *none: the run ended at 0.200 s, before --settle 1.000 s' "$tmp/settle.txt" ||
+  fail "a run shorter than --settle does not say so: $(cat "$tmp/settle.txt")"
 echo "ok: skog-sim command line"

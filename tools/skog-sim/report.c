@@ -44,6 +44,10 @@ void run_write_summary(FILE *f, const sim *s, const sim_config *cfg, const run_r
   fprintf(f, "distance_m          %.3f\n", r->distance_end);
   fprintf(f, "stopped_by          %s\n", r->stop_reason);
   fprintf(f, "statistics_from_s   %.3f\n", r->stats_from);
+  /* a run that ended braked measured the parked machine, not a drive */
+  if (cfg->speed != 0 && r->t_end < cfg->settle)
+    fprintf(f, "drive               none: the run ended at %.3f s, before --settle %.3f s; every figure below "
+               "is of the machine braked at the start\n", r->t_end, cfg->settle);
   fprintf(f, "final_sum_fz_N      %.1f\n", r->final_sum_fz);
   fprintf(f, "min_clearance_m     %.3f\n", r->min_clearance);
   fprintf(f, "\n%-8s %10s %10s %10s %10s %10s %10s %10s %9s\n", "wheel", "peak_fz_N", "mean_fz_N",
