@@ -6,7 +6,8 @@
 #   expect CODE CMD...
 #             runs CMD with its stdout in $tmp/out and stderr in $tmp/err;
 #             the exit status must be CODE, and a failure's stderr must be
-#             one line starting with "$cli_tool: ".
+#             one line starting with "$cli_tool: " (any number of lines
+#             while expect_many_lines is set).
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
@@ -19,7 +20,7 @@ expect() {
   got=$?
   set -e
   [ "$got" -eq "$want" ] || { cat "$tmp/out" "$tmp/err"; fail "exit $got, expected $want: $*"; }
-  if [ "$want" -ne 0 ]; then
+  if [ "$want" -ne 0 ] && [ -z "${expect_many_lines:-}" ]; then
     [ "$(wc -l <"$tmp/err")" -eq 1 ] || { cat "$tmp/err"; fail "stderr is not one line: $*"; }
     grep -q "^$cli_tool: " "$tmp/err" ||
       fail "message does not start with '$cli_tool: ': $(cat "$tmp/err")"

@@ -40,11 +40,7 @@ complete_count() { # RESULTS: the runs with a stamp
 }
 
 exits() { # CODE CMD...: like expect, for commands that report several lines
-  want=$1
-  shift
-  set +e
-  "$@" >"$tmp/out" 2>"$tmp/err"
-  got=$?
-  set -e
-  [ "$got" -eq "$want" ] || { cat "$tmp/out" "$tmp/err"; fail "exit $got, expected $want: $*"; }
+  expect_many_lines=1
+  expect "$@"
+  expect_many_lines=
 }

@@ -42,6 +42,18 @@ awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
   END { d = fz[8000] - fz[0]; w = 8000 * 9.81; if (d < 0.9 * w || d > 1.1 * w) { print d, w; exit 1 } }' \
   "$tmp/local.tsv" || fail "8 t of payload does not add its weight (within 10 %) to the summed mean Fz"
 
+# on a terminal (script(1) gives one) the progress is a bar redrawn in place
+first=$(cut -f1 "$tmp/local.tsv" | sed -n 2p)
+script -qec "$sw run $s --results $tmp/tty --only $first" /dev/null >"$tmp/tty.out" </dev/null ||
+  { cat "$tmp/tty.out"; fail "local run on a terminal"; }
+grep -q "$(printf '\r')local \[#*\.*\] 1/1 " "$tmp/tty.out" || fail "no progress bar on a terminal: $(cat -v "$tmp/tty.out")"
+[ -f "$tmp/tty/runs/$first/done" ] || fail "the run on a terminal is not complete"
+
+# options of one engine refused on another
+expect 2 "$sw" run "$s" --engine local --submit
+expect 2 "$sw" run "$s" --engine slurm --sshloginfile "$tmp/hosts"
+expect 2 "$sw" run "$s" --engine slurm --sbatch "$(printf -- '--time=5\necho injected')"
+
 # a complete run is skipped
 expect 0 "$sw" run "$s" --engine local
 grep -q '^skog-sweep: 6 runs: 6 complete (skipped), 0 to run' "$tmp/out" || fail "re-run: $(cat "$tmp/out")"

@@ -145,7 +145,7 @@ expect 2 "$sw" run "$tmp/a.sweep" --engine cloud
 expect 2 "$sw" run "$tmp/a.sweep" --jobs 0
 
 # damaged files: every one read or refused with one line, never a traceback
-python3 - "$top/tools/skog-sweep" "$tmp" <<'PY'
+PYTHONDONTWRITEBYTECODE=1 python3 - "$b/lib/skog-sweep" "$tmp" <<'PY'
 import os, random, sys
 sys.path.insert(0, sys.argv[1])
 from skog_sweep import sweepfile, plan

@@ -104,9 +104,7 @@ def cmd_plan(args):
     ws, runs = load(args)
     cols = plan_mod.columns(ws.sweep) if args.all else ws.sweep.varying()
     rows = [["id"] + cols] + [[r.id] + [r.params.get(k, "-") for k in cols] for r in runs]
-    widths = [max(len(r[j]) for r in rows) for j in range(len(rows[0]))]
-    for r in rows:
-        print("  ".join(v.ljust(w) for v, w in zip(r, widths)).rstrip())
+    sys.stdout.write(collect_mod.align(rows))
     return 0
 
 
@@ -132,8 +130,19 @@ def cmd_run(args):
     states = [ws.state(r) for r in runs]
     todo = [r for r, s in zip(runs, states) if s != COMPLETE]
     stale = states.count(STALE)
-    jobs = args.jobs or (0 if args.engine == "slurm" else os.cpu_count() or 1)
-    how = args.engine + (f", {jobs} at once" if jobs else "")
+    if args.sshloginfile and args.engine != "parallel":
+        raise UsageError("--sshloginfile is for --engine parallel")
+    if (args.submit or args.chunk != 1 or args.sbatch) and args.engine != "slurm":
+        raise UsageError("--submit, --chunk and --sbatch are for --engine slurm")
+    for o in args.sbatch:
+        if "\n" in o or "\r" in o:
+            raise UsageError("--sbatch: an option on one line")
+    if args.engine == "slurm" or (args.engine == "parallel" and args.sshloginfile):
+        jobs = args.jobs or 0  # the array's limit; the sshloginfile's N/host
+    else:
+        jobs = args.jobs or os.cpu_count() or 1
+    how = args.engine + (f", {jobs} at once" if jobs else
+                         f", the hosts of {args.sshloginfile}" if args.sshloginfile else "")
     print(f"skog-sweep: {len(runs)} runs: {len(runs) - len(todo)} complete (skipped), {len(todo)} to run"
           + (f" ({stale} with changed inputs)" if stale else "") + f" ({how})", flush=True)
     if not todo:
@@ -170,9 +179,7 @@ def cmd_status(args):
         s = ws.state(r)
         counts[s] = counts.get(s, 0) + 1
         rows.append([r.id, s] + [r.params.get(k, "-") for k in cols])
-    widths = [max(len(r[j]) for r in rows) for j in range(len(rows[0]))]
-    for r in rows:
-        print("  ".join(v.ljust(w) for v, w in zip(r, widths)).rstrip())
+    sys.stdout.write(collect_mod.align(rows))
     for r in runs:
         if ws.state(r) == FAILED:
             print(f"skog-sweep: {ws.failure_line(r)}", file=sys.stderr)

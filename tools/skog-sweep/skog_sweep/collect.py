@@ -43,8 +43,12 @@ def write(path, header, table):
     write_atomic(path, tsv(header, table))
 
 
+def align(rows):
+    """Rows of text as columns two blanks apart (plan, status, --show)."""
+    widths = [max(len(r[j]) for r in rows) for j in range(len(rows[0]))]
+    return "".join("  ".join(v.ljust(w) for v, w in zip(r, widths)).rstrip() + "\n" for r in rows)
+
+
 def aligned(header, table, columns):
     idx = [header.index(c) for c in columns]
-    rows = [[header[i] for i in idx]] + [[row[i] for i in idx] for row in table]
-    widths = [max(len(r[j]) for r in rows) for j in range(len(idx))]
-    return "".join("  ".join(v.ljust(w) for v, w in zip(r, widths)).rstrip() + "\n" for r in rows)
+    return align([[header[i] for i in idx]] + [[row[i] for i in idx] for row in table])

@@ -41,7 +41,7 @@ def run_parallel(ws, todo, jobs, sshloginfile=None):
         if jobs:
             cmd += ["--jobs", str(jobs)]
     else:
-        cmd += ["--jobs", str(jobs)]
+        cmd += ["--jobs", str(jobs or 1)]
     if sys.stderr.isatty():
         cmd.append("--bar")
     cmd.append(shlex.join(worker_command(ws)) + " {}")

@@ -12,6 +12,7 @@ import time
 
 from .engine_parallel import worker_command
 from .errors import SweepError
+from .execute import COMPLETE, FAILED
 from .outputs import write_atomic
 
 
@@ -49,7 +50,7 @@ def write_script(ws, todo, chunk=1, jobs=0, sbatch_options=()):
     return script, len(tasks)
 
 
-def slurm_command(name, *args, check_missing=True):
+def slurm_command(name, *args):
     try:
         return subprocess.run([name, *args], capture_output=True, text=True, timeout=120)
     except FileNotFoundError:
@@ -93,7 +94,6 @@ def accounting(job):
 
 
 def follow(ws, job, todo, progress, timeout=None, poll=1.0):
-    from .execute import COMPLETE, FAILED
     t0 = time.monotonic()
     while True:
         states = job_states(job)
