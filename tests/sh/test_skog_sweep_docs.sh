@@ -47,6 +47,25 @@ for p in mean_pressure_kPa bogie_rl_range_deg; do
   f=$r/plots/$p-vs-payload.png
   [ "$(head -c 8 "$f" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ] || fail "$f: not a PNG"
 done
+# what the page says of the study: the mean pressure rises with inflation
+# at every payload; both bogies swing less on softer tyres, and less the
+# more the bunk carries
+awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+  { t = $(c["tyre"]); sub(/.*_/, "", t); sub(/kPa.tir/, "", t); p = $(c["payload"])
+    k = t " " p; pr[k] = $(c["mean_pressure_kPa"]); fl[k] = $(c["bogie_fl_range_deg"]); rl[k] = $(c["bogie_rl_range_deg"]) }
+  END {
+    split("0 6000 12000", P, " ")
+    for (j = 1; j <= 3; j++) {
+      if (!(pr["100 " P[j]] < pr["200 " P[j]] && pr["200 " P[j]] < pr["300 " P[j]])) { print "pressure at " P[j]; bad = 1 }
+      if (!(rl["100 " P[j]] < rl["300 " P[j]] && fl["100 " P[j]] < fl["300 " P[j]])) { print "bogies at " P[j]; bad = 1 }
+    }
+    split("100 200 300", T, " ")
+    for (j = 1; j <= 3; j++) {
+      if (!(rl[T[j] " 0"] > rl[T[j] " 6000"] && rl[T[j] " 6000"] > rl[T[j] " 12000"])) { print "rear bogie at " T[j]; bad = 1 }
+      if (!(fl[T[j] " 0"] > fl[T[j] " 12000"])) { print "front bogie at " T[j]; bad = 1 }
+    }
+    exit bad
+  }' "$r/table.tsv" || fail "the study no longer shows what docs/skog-sweep.md says of it"
 # the cluster's runs are the same runs as the local ones
 (cd "$top" && "$b/bin/skog-sweep" collect sweeps/track5-tyre-payload.sweep --no-timing -o "$tmp/local.tsv" >/dev/null)
 (cd "$top" && "$b/bin/skog-sweep" collect sweeps/track5-tyre-payload.sweep --results build/sweeps/tyre-payload-slurm \
