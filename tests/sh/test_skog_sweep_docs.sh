@@ -48,8 +48,8 @@ for p in mean_pressure_kPa bogie_rl_range_deg; do
   [ "$(head -c 8 "$f" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ] || fail "$f: not a PNG"
 done
 # what the page says of the study: the mean pressure rises with inflation
-# at every payload; both bogies swing less on softer tyres, and less the
-# more the bunk carries
+# at every payload, and with payload on every tyre, least on the softest;
+# both bogies swing less on softer tyres, and less the more the bunk carries
 awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
   { t = $(c["tyre"]); sub(/.*_/, "", t); sub(/kPa.tir/, "", t); p = $(c["payload"])
     k = t " " p; pr[k] = $(c["mean_pressure_kPa"]); fl[k] = $(c["bogie_fl_range_deg"]); rl[k] = $(c["bogie_rl_range_deg"]) }
@@ -63,7 +63,10 @@ awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
     for (j = 1; j <= 3; j++) {
       if (!(rl[T[j] " 0"] > rl[T[j] " 6000"] && rl[T[j] " 6000"] > rl[T[j] " 12000"])) { print "rear bogie at " T[j]; bad = 1 }
       if (!(fl[T[j] " 0"] > fl[T[j] " 12000"])) { print "front bogie at " T[j]; bad = 1 }
+      if (!(pr[T[j] " 0"] < pr[T[j] " 6000"] && pr[T[j] " 6000"] < pr[T[j] " 12000"])) { print "pressure at " T[j]; bad = 1 }
     }
+    if (!(pr["100 12000"] - pr["100 0"] < pr["200 12000"] - pr["200 0"] &&
+          pr["200 12000"] - pr["200 0"] < pr["300 12000"] - pr["300 0"])) { print "pressure rise with payload"; bad = 1 }
     exit bad
   }' "$r/table.tsv" || fail "the study no longer shows what docs/skog-sweep.md says of it"
 # the cluster's runs are the same runs as the local ones
