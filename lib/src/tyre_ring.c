@@ -86,36 +86,37 @@ static void ring_linear_solve(int n, double k, const double *b, const unsigned c
   double *cp = w, *dp = w + n;
   if (cut >= 0) {
     /* A chain starting after the pinned element `cut`: the Thomas
-     * algorithm; a pinned row inside the chain cuts it again. */
+     * algorithm; a pinned row inside the chain cuts it again. The index
+     * walks the ring from cut + 1 round to cut - 1 (no division). */
     r[cut] = 0;
     double prev_c = 0, prev_d = 0;
     int prev_pinned = 1;
+    int i = cut;
     for (int m = 1; m < n; m++) {
-      int i = (cut + m) % n;
+      i = i == n - 1 ? 0 : i + 1;
       if (pinned[i]) {
         r[i] = 0;
-        cp[i] = 0, dp[i] = 0, prev_c = 0, prev_d = 0, prev_pinned = 1;
+        prev_c = 0, prev_d = 0, prev_pinned = 1;
         continue;
       }
       /* row: -k x_{i-1} + b_i x_i - k x_{i+1} = r_i, x_{i-1} = prev_d - prev_c x_i */
-      double a = prev_pinned ? 0 : -k;
-      double denom = b[i] - a * prev_c;
-      int ip = (i + 1) % n;
-      double c = pinned[ip] ? 0 : -k / denom;
-      double dd = (r[i] - a * prev_d) / denom;
+      const int ip = i == n - 1 ? 0 : i + 1;
+      const double denom = prev_pinned ? b[i] : b[i] + k * prev_c;
+      const double c = pinned[ip] ? 0 : -k / denom;
+      const double dd = (prev_pinned ? r[i] : r[i] + k * prev_d) / denom;
       cp[i] = c, dp[i] = dd;
       prev_c = c, prev_d = dd, prev_pinned = 0;
     }
-    /* Back substitution towards the cut. */
+    /* Back substitution towards the cut (i is now cut - 1). */
     double next = 0;
     for (int m = n - 1; m >= 1; m--) {
-      int i = (cut + m) % n;
       if (pinned[i]) {
         next = 0;
-        continue;
+      } else {
+        r[i] = dp[i] - cp[i] * next;
+        next = r[i];
       }
-      r[i] = dp[i] - cp[i] * next;
-      next = r[i];
+      i = i == 0 ? n - 1 : i - 1;
     }
     return;
   }
@@ -160,22 +161,27 @@ static double residuals(const sk_ring_problem *pb, const double *d, const unsign
   const double k1 = pb->k1, k2 = pb->k2, k = pb->k;
   double worst = 0;
   for (int i = 0; i < n; i++) {
-    if (pinned[i]) {
-      rhs[i] = 0, diag[i] = 1;
-      continue;
-    }
     const double di = d[i], dm = d[i == 0 ? n - 1 : i - 1], dp = d[i == n - 1 ? 0 : i + 1];
     const double a = fabs(di);
-    double r = k1 * di + k2 * di * a + k * (2 * di - dm - dp);
-    double slope = k1 + 2 * k2 * a + 2 * k;
-    if (pb->soil && pb->soil[i]) {
-      double ds;
-      r -= pb->soil[i]->area * sk_soil_pressure(pb->soil[i], pb->g[i] - di, &ds);
-      slope += pb->soil[i]->area * ds;
+    const double r = k1 * di + k2 * di * a + k * (2 * di - dm - dp);
+    const double free_row = pinned[i] ? 0.0 : 1.0;
+    rhs[i] = -r * free_row;
+    diag[i] = pinned[i] ? 1.0 : k1 + 2 * k2 * a + 2 * k;
+    const double ar = fabs(r) * free_row;
+    worst = ar > worst ? ar : worst;
+  }
+  if (pb->soil) {
+    /* The soil's push on its free elements (§16), and its slope. */
+    worst = 0;
+    for (int i = 0; i < n; i++) {
+      if (pinned[i]) continue;
+      if (pb->soil[i]) {
+        double ds;
+        rhs[i] += pb->soil[i]->area * sk_soil_pressure(pb->soil[i], pb->g[i] - d[i], &ds);
+        diag[i] += pb->soil[i]->area * ds;
+      }
+      worst = fabs(rhs[i]) > worst ? fabs(rhs[i]) : worst;
     }
-    rhs[i] = -r;
-    diag[i] = slope;
-    worst = fabs(r) > worst ? fabs(r) : worst;
   }
   return worst;
 }
@@ -319,10 +325,15 @@ int sk_ring_contacts(skog_tyre *t) {
       continue;
     }
     int any_soil = 0;
-    for (int i = 0; i < ne; i++) gap[i] = -INFINITY, t->ring_soil[i] = NULL;
+    for (int i = 0; i < ne; i++) gap[i] = -INFINITY;
     for (int m = 0; m < dr->count; m++) {
       gap[cs[m].index] = cs[m].g;
-      if (cs[m].soil) t->ring_soil[cs[m].index] = &cs[m].law, any_soil = 1;
+      any_soil |= cs[m].soil;
+    }
+    if (any_soil) {
+      for (int i = 0; i < ne; i++) t->ring_soil[i] = NULL;
+      for (int m = 0; m < dr->count; m++)
+        if (cs[m].soil) t->ring_soil[cs[m].index] = &cs[m].law;
     }
     pb.g = gap;
     pb.soil = any_soil ? t->ring_soil : NULL;
