@@ -101,9 +101,9 @@ static void ring_linear_solve(int n, double k, const double *b, const unsigned c
       }
       /* row: -k x_{i-1} + b_i x_i - k x_{i+1} = r_i, x_{i-1} = prev_d - prev_c x_i */
       const int ip = i == n - 1 ? 0 : i + 1;
-      const double denom = prev_pinned ? b[i] : b[i] + k * prev_c;
-      const double c = pinned[ip] ? 0 : -k / denom;
-      const double dd = (prev_pinned ? r[i] : r[i] + k * prev_d) / denom;
+      const double inv = 1.0 / (prev_pinned ? b[i] : b[i] + k * prev_c); /* one division */
+      const double c = pinned[ip] ? 0 : -k * inv;
+      const double dd = (prev_pinned ? r[i] : r[i] + k * prev_d) * inv;
       cp[i] = c, dp[i] = dd;
       prev_c = c, prev_d = dd, prev_pinned = 0;
     }

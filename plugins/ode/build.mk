@@ -12,7 +12,7 @@ SKOG_ODE_INC      := -Iplugins/ode
 
 SKOG_ODE_SO   := $(BUILD)/lib/libskog_ode.so
 SKOG_ODE_SRC  := plugins/ode/ode_entry.c plugins/ode/ode_error.c plugins/ode/ode_instance.c \
-                 plugins/ode/ode_step.c
+                 plugins/ode/ode_step.c plugins/ode/ode_threads.c
 SKOG_ODE_OBJ  := $(patsubst plugins/ode/%.c,$(BUILD)/plugins/ode/%.o,$(SKOG_ODE_SRC))
 SKOG_ODE_HDR  := plugins/ode/skog_ode.h plugins/ode/skog_ode_heightfield.h plugins/ode/ode_instance.h
 SKOG_ODE_HOST := $(BUILD)/plugins/ode/example_host
@@ -36,7 +36,7 @@ $(BUILD)/plugins/ode/%.o: plugins/ode/%.c $(SKOG_ODE_HDR) $(LIB_HDR)
 $(SKOG_ODE_SO): $(SKOG_ODE_OBJ) plugins/ode/skog_ode.map $(BUILD)/lib/libskog.so
 	$(CC) -shared $(LDFLAGS_ALL) -Wl,-soname,libskog_ode.so \
 	  -Wl,--version-script=plugins/ode/skog_ode.map -Wl,--no-undefined -Wl,-rpath,'$$ORIGIN' \
-	  -o $@ $(SKOG_ODE_OBJ) -L$(BUILD)/lib -lskog $(ODE_PLUGIN_LIBS) -lm
+	  -o $@ $(SKOG_ODE_OBJ) -L$(BUILD)/lib -lskog $(ODE_PLUGIN_LIBS) -lpthread -lm
 
 # The host links libskog itself (shared: the same copy as the plug-in's) and
 # loads the plug-in with dlopen.

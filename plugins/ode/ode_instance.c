@@ -134,6 +134,7 @@ int sk_ode_collide(skog_ode *ode, dGeomID a, dGeomID b) {
 
 void sk_ode_destroy(skog_ode *ode) {
   if (!ode) return;
+  sk_ode_pool_stop(ode->pool);
   for (int i = 0; i < ode->count; i++) skog_tyre_free(ode->wheels[i].tyre);
   free(ode->wheels);
   free(ode);

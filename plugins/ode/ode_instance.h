@@ -12,7 +12,23 @@ typedef struct {
   double axis_body[3]; /* unit spin axis in body coordinates */
   skog_tyre *tyre;
   skog_tyre_output out; /* of the last step; zero before the first */
+  /* Within a step: the body's state read on the host's thread, and the
+   * tyre's answer from whichever thread stepped it. */
+  skog_wheel_state ws;
+  const char *bad_state; /* NULL: ws is finite */
+  skog_tyre_output next;
+  int rc;
 } sk_ode_wheel;
+
+/* Worker threads (ode_threads.c). */
+typedef struct sk_ode_pool sk_ode_pool;
+/* parts - 1 threads that, with the caller, run work(ctx, part, parts). */
+int sk_ode_pool_start(sk_ode_pool **out, int parts, void (*work)(void *ctx, int part, int parts),
+                      void *ctx);
+/* Runs every part (part 0 on the caller) and returns when all are done. */
+void sk_ode_pool_run(sk_ode_pool *pool);
+/* Stops and joins the threads and frees the pool (NULL is allowed). */
+void sk_ode_pool_stop(sk_ode_pool *pool);
 
 struct skog_ode {
   dWorldID world;
@@ -20,6 +36,8 @@ struct skog_ode {
   sk_ode_wheel *wheels;
   int count, capacity;
   skog_error error; /* outcome of the last attach or step */
+  sk_ode_pool *pool; /* NULL: the tyres are stepped on the host's thread */
+  double dt;         /* of the step in progress, for the pool's parts */
 };
 
 /* Stores code and a printf-formatted message in err (if not NULL) and
@@ -40,5 +58,6 @@ int sk_ode_collide(skog_ode *ode, dGeomID a, dGeomID b);
 void sk_ode_destroy(skog_ode *ode);
 int sk_ode_last_error(const skog_ode *ode, skog_error *err);
 int sk_ode_wheel_count(const skog_ode *ode);
+int sk_ode_set_threads(skog_ode *ode, int threads, skog_error *err);
 
 #endif

@@ -50,28 +50,51 @@ static int step_fail(skog_ode *ode, int rc, int first_rc, int wheel, const char 
   return first_rc == SKOG_OK ? rc : first_rc;
 }
 
+/* The tyres of part `part` of `parts`: wheels i with i % parts == part. */
+static void step_part(void *ctx, int part, int parts) {
+  skog_ode *ode = ctx;
+  for (int i = part; i < ode->count; i += parts) {
+    sk_ode_wheel *w = &ode->wheels[i];
+    if (w->bad_state) continue;
+    w->next = (skog_tyre_output)SKOG_TYRE_OUTPUT_INIT;
+    w->rc = skog_tyre_step(w->tyre, ode->terrain, &w->ws, ode->dt, &w->next);
+  }
+}
+
 int sk_ode_step(skog_ode *ode, double dt) {
   if (!ode) return SKOG_EINVAL;
   sk_ode_clear_error(&ode->error);
   if (!(dt > 0) || !isfinite(dt))
     return sk_ode_fail(&ode->error, SKOG_EINVAL, "skog_ode step: dt %g is not finite and > 0", dt);
 
+  /* ODE is read and written on the host's thread only: the bodies' states
+   * first, then the tyres (on the pool's threads when set_threads asked
+   * for them), then the forces, wheel by wheel in order. */
+  for (int i = 0; i < ode->count; i++) {
+    sk_ode_wheel *w = &ode->wheels[i];
+    w->ws = (skog_wheel_state)SKOG_WHEEL_STATE_INIT;
+    w->bad_state = NULL;
+    if (!read_wheel_state(w, &w->ws, &w->bad_state) && !w->bad_state) w->bad_state = "state";
+  }
+  ode->dt = dt;
+  if (ode->pool)
+    sk_ode_pool_run(ode->pool);
+  else
+    step_part(ode, 0, 1);
+
   int first_rc = SKOG_OK;
   for (int i = 0; i < ode->count; i++) {
     sk_ode_wheel *w = &ode->wheels[i];
-    skog_wheel_state ws = SKOG_WHEEL_STATE_INIT;
-    const char *what = NULL;
-    if (!read_wheel_state(w, &ws, &what)) {
+    if (w->bad_state) {
       w->out = sk_ode_zero_output;
-      first_rc = step_fail(ode, SKOG_EINVAL, first_rc, i, "the body's state is not finite", what);
+      first_rc = step_fail(ode, SKOG_EINVAL, first_rc, i, "the body's state is not finite",
+                           w->bad_state);
       continue;
     }
-
-    skog_tyre_output out = SKOG_TYRE_OUTPUT_INIT;
-    int rc = skog_tyre_step(w->tyre, ode->terrain, &ws, dt, &out);
-    if (rc < 0) {
+    const skog_tyre_output out = w->next;
+    if (w->rc < 0) {
       w->out = sk_ode_zero_output;
-      first_rc = step_fail(ode, rc, first_rc, i, "tyre step failed", skog_strerror(rc));
+      first_rc = step_fail(ode, w->rc, first_rc, i, "tyre step failed", skog_strerror(w->rc));
       continue;
     }
     /* The library promises finite output; ODE gets nothing else. */
@@ -90,4 +113,17 @@ int sk_ode_step(skog_ode *ode, double dt) {
     dBodyAddTorque(w->body, out.moment[0], out.moment[1], out.moment[2]);
   }
   return first_rc;
+}
+
+int sk_ode_set_threads(skog_ode *ode, int threads, skog_error *err) {
+  if (!ode) return sk_ode_fail(err, SKOG_EINVAL, "skog_ode set_threads: instance is NULL");
+  if (threads < 1 || threads > 64)
+    return sk_ode_fail(err, SKOG_ERANGE, "skog_ode set_threads: %d threads (1 to 64)", threads);
+  sk_ode_pool_stop(ode->pool);
+  ode->pool = NULL;
+  if (threads == 1) return SKOG_OK;
+  int rc = sk_ode_pool_start(&ode->pool, threads, step_part, ode);
+  if (rc != SKOG_OK)
+    return sk_ode_fail(err, rc, "skog_ode set_threads: cannot start %d threads", threads - 1);
+  return SKOG_OK;
 }

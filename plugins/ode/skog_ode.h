@@ -101,6 +101,13 @@ typedef struct {
 
   /* Number of attached wheels (0 for NULL). */
   int (*wheel_count)(const skog_ode *ode);
+
+  /* Steps the tyres on `threads` threads (1 to 64, the host's own one of
+   * them; 1, the default, steps them on the host's thread). ODE is only
+   * ever called from the host's thread, inside step, and the results are
+   * bit-identical to one thread. SKOG_ERANGE, or SKOG_ENOMEM if the threads
+   * cannot be started (the instance then steps on one). */
+  int (*set_threads)(skog_ode *ode, int threads, skog_error *err);
 } skog_ode_plugin;
 
 /* The table for a host compiled against host_abi_version, or NULL when the

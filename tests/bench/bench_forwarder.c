@@ -40,7 +40,8 @@ typedef struct {
   double rtf, us_tyre, us_ode, us_total;
 } figures;
 
-static int run(const char *track, int contact, int solver, double seconds, int repeats, figures *best) {
+static int run(const char *track, int contact, int solver, int threads, double seconds, int repeats,
+               figures *best) {
   memset(best, 0, sizeof *best);
   for (int r = 0; r < repeats; r++) {
     sim_config c;
@@ -50,6 +51,7 @@ static int run(const char *track, int contact, int solver, double seconds, int r
     c.plugin_path = FORWARDER_PLUGIN;
     c.contact = contact;
     c.solver = solver;
+    c.threads = threads;
     c.speed = 1.0;
     c.settle = 0.5;
     sim *s;
@@ -100,15 +102,23 @@ int main(void) {
   figures f;
   int rc = 0;
   if (access(FORWARDER_PLUGIN, R_OK) == 0) {
-    if (!(rc = run(track, SIM_CONTACT_SKOG, SIM_SOLVER_STEP, 3.0, 2, &f))) show("skog tyre (5 x 72), dWorldStep", &f);
+    if (!(rc = run(track, SIM_CONTACT_SKOG, SIM_SOLVER_STEP, 1, 3.0, 2, &f)))
+      show("skog tyre (5 x 72), dWorldStep", &f);
+    /* The same run with the tyres on two threads (this machine's cores):
+     * bit-identical results (test_skog_sim_determinism.sh), the wall time
+     * that changes. */
+    if (!rc && !(rc = run(track, SIM_CONTACT_SKOG, SIM_SOLVER_STEP, 2, 3.0, 2, &f)))
+      show("skog tyre, 2 threads, dWorldStep", &f);
+    if (!rc && !(rc = run(track, SIM_CONTACT_SKOG, SIM_SOLVER_QUICK, 2, 3.0, 2, &f)))
+      show("skog tyre, 2 threads, QuickStep", &f);
   } else {
     printf("  skog tyre: the plug-in %s is not built\n", FORWARDER_PLUGIN);
   }
-  if (!rc && !(rc = run(track, SIM_CONTACT_ODE, SIM_SOLVER_STEP, 0.3, 1, &f)))
+  if (!rc && !(rc = run(track, SIM_CONTACT_ODE, SIM_SOLVER_STEP, 1, 0.3, 1, &f)))
     show("ODE cylinder-heightfield contact", &f);
-  if (!rc && !(rc = run(track, SIM_CONTACT_NONE, SIM_SOLVER_STEP, 3.0, 3, &f)))
+  if (!rc && !(rc = run(track, SIM_CONTACT_NONE, SIM_SOLVER_STEP, 1, 3.0, 3, &f)))
     show("no ground (ODE bare), dWorldStep", &f);
-  if (!rc && !(rc = run(track, SIM_CONTACT_NONE, SIM_SOLVER_QUICK, 3.0, 3, &f)))
+  if (!rc && !(rc = run(track, SIM_CONTACT_NONE, SIM_SOLVER_QUICK, 1, 3.0, 3, &f)))
     show("no ground (ODE bare), dWorldQuickStep", &f);
   if (made[0]) unlink(made);
   return rc ? 1 : 0;

@@ -16,15 +16,21 @@ trap 'rm -rf "$tmp"' EXIT
 "$b/bin/skog-track" stones -o "$tmp/stones.grid" --length 16 --width 5 --cell 0.02 --count 30 \
   --hmin 0.1 --hmax 0.3 --seed 7
 run() {
+  dt=$1 name=$2
+  shift 2
   "$b/bin/skog-sim" --machine "$top/machines/valmet840.machine" --track "$tmp/stones.grid" --speed 1 \
-    --payload 12000 --time 5 --dt "$1" --csv "$tmp/$2.csv" --csv-interval 0.01 --summary "$tmp/$2.txt" --quiet
+    --payload 12000 --time 5 --dt "$dt" --csv "$tmp/$name.csv" --csv-interval 0.01 \
+    --summary "$tmp/$name.txt" --quiet "$@"
 }
 run 0.001 a &
 run 0.001 b &
 wait
+run 0.001 t --threads 3
 run 0.002 c
 cmp "$tmp/a.csv" "$tmp/b.csv" || { echo "FAIL: the same input gave different CSVs"; exit 1; }
 echo "same input: identical CSVs ($(wc -c <"$tmp/a.csv") bytes)"
+cmp "$tmp/a.csv" "$tmp/t.csv" || { echo "FAIL: the tyres on 3 threads gave a different CSV"; exit 1; }
+echo "tyres on 3 threads: the same CSV as on one"
 status=0
 for r in a c; do
   w=$(awk '$1 == "weight_N" { print $2 }' "$tmp/$r.txt")

@@ -6,6 +6,7 @@
  *
  * The plug-in's path is compiled in (SKOG_ODE_TEST_PLUGIN); the environment
  * variable SKOG_ODE_PLUGIN overrides it. */
+#include <stddef.h>
 #include <dlfcn.h>
 #include <stdlib.h>
 #include <string.h>
@@ -106,6 +107,8 @@ static void entry_serves_only_known_abis(void **state) {
   assert_non_null(api->destroy);
   assert_non_null(api->last_error);
   assert_non_null(api->wheel_count);
+  assert_true(api->struct_size >= offsetof(skog_ode_plugin, set_threads) + sizeof api->set_threads);
+  assert_non_null(api->set_threads);
   /* The same table every time: it is static and shared. */
   assert_ptr_equal(p->entry(SKOG_ODE_ABI_VERSION), api);
   assert_null(p->entry(0));
@@ -138,6 +141,13 @@ static void create_checks_its_arguments(void **state) {
   assert_string_equal(err.message, "");
   assert_int_equal(api->last_error(NULL, &err), SKOG_EINVAL);
   assert_int_equal(api->last_error(ode, NULL), SKOG_EINVAL);
+  /* Threads: 1 to 64, and back to one. */
+  assert_int_equal(api->set_threads(ode, 0, &err), SKOG_ERANGE);
+  assert_non_null(strstr(err.message, "threads"));
+  assert_int_equal(api->set_threads(ode, 65, &err), SKOG_ERANGE);
+  assert_int_equal(api->set_threads(NULL, 2, &err), SKOG_EINVAL);
+  assert_skog_ok(api->set_threads(ode, 4, &err), &err);
+  assert_skog_ok(api->set_threads(ode, 2, &err), &err);
   api->destroy(ode);
   api->destroy(NULL);
   skog_terrain_free(ground);

@@ -45,6 +45,7 @@ static const char usage[] =
     "  --plugin PATH      the ODE plug-in (default: ../lib/libskog_ode.so beside skog-sim,\n"
     "                     then $SKOG_ODE_PLUGIN, then the loader's search path)\n"
     "  --solver step|quick  dWorldStep (default) or dWorldQuickStep\n"
+    "  --threads N        step the tyres on N threads (default 1; results are the same)\n"
     "  --settle S         braked at the start for S seconds before driving (default 0)\n"
     "  --drop M           start M metres above the ground and fall, instead of at rest\n"
     "  --heading DEG      the heading from the track's x axis (default: along its longer side)\n"
@@ -148,7 +149,11 @@ int main(int argc, char **argv) {
     else if (strcmp(a, "--plot") == 0) ro.plot_prefix = v;
     else if (strcmp(a, "--summary") == 0) ro.summary_path = v;
     else if (strcmp(a, "--plugin") == 0) cfg.plugin_path = v;
-    else if (strcmp(a, "--solver") == 0) {
+    else if (strcmp(a, "--threads") == 0) {
+      double n = number(a, v);
+      if (!(n >= 1 && n <= 64 && n == (int)n)) die(2, "--threads: %s: must be a whole number in [1, 64]", v);
+      cfg.threads = (int)n;
+    } else if (strcmp(a, "--solver") == 0) {
       if (strcmp(v, "step") == 0) cfg.solver = SIM_SOLVER_STEP;
       else if (strcmp(v, "quick") == 0) cfg.solver = SIM_SOLVER_QUICK;
       else die(2, "--solver: '%s': must be step or quick", v);

@@ -13,6 +13,7 @@ void sim_config_default(sim_config *c) {
   c->speed = 1.0;
   c->contact = SIM_CONTACT_SKOG;
   c->solver = SIM_SOLVER_STEP;
+  c->threads = 1;
   c->dt = 0.001;
   c->settle = 0.0;
 }

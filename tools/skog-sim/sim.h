@@ -31,6 +31,7 @@ typedef struct {
   double payload;          /* kg, 0 = none */
   int contact;             /* SIM_CONTACT_* */
   int solver;              /* SIM_SOLVER_* */
+  int threads;             /* threads the plug-in steps the tyres on (1: the caller's) */
   double dt;               /* s */
   double settle;           /* s: braked at the start before the drive ramps up */
   double drop;             /* m: extra height above the ground at the start */

@@ -7,6 +7,7 @@
  * Parts other than wheels have no ground contact in any mode (their ground
  * clearance is reported instead). */
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -34,6 +35,20 @@ int sim_contact_setup(sim *s, skog_error *err) {
     /* the body frame is the machine frame: the file's axis is the body axis */
     rc = s->plugin.api->attach(s->plugin.inst, s->body[s->asm_.body_of_wheel[i]], w->axis,
                                s->tyre[i], &s->plugin.index[i], err);
+    if (rc) return rc;
+  }
+  if (s->cfg.threads > 1) {
+    /* an entry appended to the plug-in's table: an older plug-in lacks it */
+    const skog_ode_plugin *api = s->plugin.api;
+    if (api->struct_size < offsetof(skog_ode_plugin, set_threads) + sizeof api->set_threads ||
+        !api->set_threads) {
+      if (err) {
+        err->code = SKOG_EUNSUPPORTED;
+        snprintf(err->message, sizeof err->message, "--threads: the plug-in has no set_threads");
+      }
+      return SKOG_EUNSUPPORTED;
+    }
+    rc = api->set_threads(s->plugin.inst, s->cfg.threads, err);
     if (rc) return rc;
   }
   return SKOG_OK;
