@@ -78,19 +78,31 @@ double sk_soil_modulus(const skog_soil *s, double b);
 /* The nearest node to (x, y): 1 with (*i, *j), 0 off the grid. */
 int sk_soil_nearest_node(const skog_soil *s, double x, double y, size_t *i, size_t *j);
 
-/* The law of node (i, j) for modulus K: largest sinkage, its pressure on
- * the virgin curve of K, and the plastic sinkage z_max - p_max / k_u. */
-void sk_soil_node_law(const skog_soil *s, size_t i, size_t j, double K, double *z_max,
-                      double *p_max, double *z_p);
+/* The law at (x, y) for modulus K: the largest sinkage there (bilinear
+ * between the nodes, as the profiles that pressed them were), its pressure
+ * on the virgin curve of K, the plastic sinkage z_max - p_max / k_u (>= 0)
+ * and the reloading slope (k_u, steeper where a shallow sinkage would
+ * spring back whole). 0 off the grid (rigid ground there). */
+int sk_soil_law_at(const skog_soil *s, double x, double y, double K, double *z_max,
+                   double *p_max, double *z_p, double *k_u);
 
-/* A loaded element of a tyre's step with total sinkage Z at (x, y), its
- * footprint the rectangle of half-lengths hs along the unit horizontal h
- * and hl across it: every node inside (or the nearest, if none is) takes
- * Z as its largest sinkage if it is larger, and the plastic sinkage that
- * leaves; the compaction work (virgin loading, J) is added to *work and
- * each node loaded to rec. SKOG_ENOMEM when a tile cannot be had. */
-int sk_soil_press(skog_soil *s, sk_soil_record *rec, double K, double x, double y,
-                  const double h[2], double hs, double hl, double Z, double *work);
+/* One loaded element of a disc, for sk_soil_press_disc: its ground point
+ * and its total sinkage Z there. */
+typedef struct {
+  double x, y, z;
+  double along; /* filled by sk_soil_press_disc */
+} sk_soil_point;
+
+/* A disc's loaded elements (m of them, any order) press the soil: every
+ * node in the disc's strip (half-width hl across the unit horizontal
+ * heading h) between the first and last element (plus hs, half an
+ * element's arc, at each end) takes the sinkage of the disc's profile at
+ * the node, linear between neighbouring elements, as its largest sinkage
+ * if it is larger, and the plastic sinkage that leaves; the compaction
+ * work (virgin loading, J) is added to *work and each node loaded to rec.
+ * Sorts pts. SKOG_ENOMEM when a tile cannot be had. */
+int sk_soil_press_disc(skog_soil *s, sk_soil_record *rec, double K, sk_soil_point *pts, int m,
+                       const double h[2], double hs, double hl, double *work);
 
 /* --- soil.c ------------------------------------------------------------------- */
 

@@ -32,12 +32,27 @@ static double plastic(const skog_soil *s, double K, double z_max, double *p_max)
   return zp > 0 ? zp : 0;
 }
 
-void sk_soil_node_law(const skog_soil *s, size_t i, size_t j, double K, double *z_max,
-                      double *p_max, double *z_p) {
-  const sk_soil_node *nd = sk_soil_tiles_find(&s->tiles, i, j);
-  double zm = nd ? nd->z_max : 0;
+int sk_soil_law_at(const skog_soil *s, double x, double y, double K, double *z_max,
+                   double *p_max, double *z_p, double *k_u) {
+  *z_max = *p_max = *z_p = 0;
+  *k_u = s->p.k_unload;
+  double u = (x - s->x0) / s->dx, v = (y - s->y0) / s->dy;
+  if (!(u >= -0.5 && v >= -0.5 && u < (double)s->nx - 0.5 && v < (double)s->ny - 0.5)) return 0;
+  double fu = floor(u), fv = floor(v), zm = 0;
+  for (int c = 0; c < 4; c++) {
+    double iu = fu + (c & 1), iv = fv + (c >> 1);
+    double w = ((c & 1) ? u - fu : 1 - (u - fu)) * ((c >> 1) ? v - fv : 1 - (v - fv));
+    if (w == 0 || iu < 0 || iv < 0 || iu > (double)s->nx - 1 || iv > (double)s->ny - 1) continue;
+    const sk_soil_node *nd = sk_soil_tiles_find(&s->tiles, (size_t)iu, (size_t)iv);
+    if (nd) zm += w * nd->z_max;
+  }
   *z_max = zm;
   *z_p = plastic(s, K, zm, p_max);
+  /* So shallow that the whole sinkage would spring back (K z^(n-1) > k_u,
+   * with n < 1 at tiny z): the reloading line is the secant from the
+   * surface, so that the law stays continuous at z_max. */
+  if (*z_p == 0 && zm > 0 && *p_max > *k_u * zm) *k_u = *p_max / zm;
+  return 1;
 }
 
 /* Node (i, j) loaded to total sinkage Z. */
@@ -67,29 +82,73 @@ static int press_node(skog_soil *s, sk_soil_record *rec, double K, size_t i, siz
   return SKOG_OK;
 }
 
-int sk_soil_press(skog_soil *s, sk_soil_record *rec, double K, double x, double y,
-                  const double h[2], double hs, double hl, double Z, double *work) {
-  if (!(Z > 0)) return SKOG_OK;
-  if (Z > s->p.depth) Z = s->p.depth;
-  /* the footprint's bounding box in node indices, clipped to the grid */
-  double ex = fabs(h[0]) * hs + fabs(h[1]) * hl, ey = fabs(h[1]) * hs + fabs(h[0]) * hl;
-  double u0 = ceil((x - ex - s->x0) / s->dx), u1 = floor((x + ex - s->x0) / s->dx);
-  double v0 = ceil((y - ey - s->y0) / s->dy), v1 = floor((y + ey - s->y0) / s->dy);
-  if (u0 < 0) u0 = 0;
-  if (v0 < 0) v0 = 0;
-  if (u1 > (double)s->nx - 1) u1 = (double)s->nx - 1;
-  if (v1 > (double)s->ny - 1) v1 = (double)s->ny - 1;
+static int by_along(const void *a, const void *b) {
+  double x = ((const sk_soil_point *)a)->along, y = ((const sk_soil_point *)b)->along;
+  return (x > y) - (x < y);
+}
+
+/* The disc's sinkage at distance a along the heading: linear between
+ * neighbouring elements (no farther apart than gap), the end element's
+ * within hs of it, -1 elsewhere. */
+static double profile_at(const sk_soil_point *p, int m, double a, double hs, double gap) {
+  if (a < p[0].along - hs || a > p[m - 1].along + hs) return -1;
+  if (a <= p[0].along) return p[0].z;
+  for (int k = 0; k + 1 < m; k++) {
+    if (a > p[k + 1].along) continue;
+    double span = p[k + 1].along - p[k].along;
+    if (span <= gap) return span > 0 ? p[k].z + (p[k + 1].z - p[k].z) * (a - p[k].along) / span : p[k].z;
+    if (a <= p[k].along + hs) return p[k].z;
+    if (a >= p[k + 1].along - hs) return p[k + 1].z;
+    return -1;
+  }
+  return p[m - 1].z;
+}
+
+int sk_soil_press_disc(skog_soil *s, sk_soil_record *rec, double K, sk_soil_point *pts, int m,
+                       const double h[2], double hs, double hl, double *work) {
+  if (m <= 0) return SKOG_OK;
+  /* the strip's line: along the heading through the elements' mean */
+  double cx = 0, cy = 0, lo = INFINITY, hi = -INFINITY;
+  for (int k = 0; k < m; k++) cx += pts[k].x / m, cy += pts[k].y / m;
+  int deepest = 0;
+  for (int k = 0; k < m; k++) {
+    if (pts[k].z > s->p.depth) pts[k].z = s->p.depth;
+    pts[k].along = (pts[k].x - cx) * h[0] + (pts[k].y - cy) * h[1];
+    lo = fmin(lo, pts[k].along), hi = fmax(hi, pts[k].along);
+    if (pts[k].z > pts[deepest].z) deepest = k;
+  }
+  const double dx_deep = pts[deepest].x, dy_deep = pts[deepest].y, z_deep = pts[deepest].z;
+  qsort(pts, (size_t)m, sizeof *pts, by_along);
+  lo -= hs, hi += hs;
+  /* the strip's bounding box in node indices, clipped to the grid */
+  double ex[4] = {lo * h[0] - hl * h[1], lo * h[0] + hl * h[1], hi * h[0] - hl * h[1],
+                  hi * h[0] + hl * h[1]};
+  double ey[4] = {lo * h[1] + hl * h[0], lo * h[1] - hl * h[0], hi * h[1] + hl * h[0],
+                  hi * h[1] - hl * h[0]};
+  double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
+  for (int k = 0; k < 4; k++)
+    xmin = fmin(xmin, ex[k]), xmax = fmax(xmax, ex[k]), ymin = fmin(ymin, ey[k]),
+    ymax = fmax(ymax, ey[k]);
+  double u0 = fmax(0, ceil((cx + xmin - s->x0) / s->dx));
+  double u1 = fmin((double)s->nx - 1, floor((cx + xmax - s->x0) / s->dx));
+  double v0 = fmax(0, ceil((cy + ymin - s->y0) / s->dy));
+  double v1 = fmin((double)s->ny - 1, floor((cy + ymax - s->y0) / s->dy));
+  const double gap = 6.0 * hs; /* three elements' arcs: not one contact patch */
   int inside = 0;
   for (double v = v0; v <= v1; v++)
     for (double u = u0; u <= u1; u++) {
-      double px = s->x0 + u * s->dx - x, py = s->y0 + v * s->dy - y;
+      double px = s->x0 + u * s->dx - cx, py = s->y0 + v * s->dy - cy;
       double along = px * h[0] + py * h[1], across = -px * h[1] + py * h[0];
-      if (fabs(along) > hs || fabs(across) > hl) continue;
+      if (fabs(across) > hl) continue;
+      double Z = profile_at(pts, m, along, hs, gap);
+      if (!(Z > 0)) continue;
       int rc = press_node(s, rec, K, (size_t)u, (size_t)v, Z, work);
       if (rc) return rc;
       inside = 1;
     }
+  /* a grid coarser than the disc: its deepest element's nearest node */
   size_t i, j;
-  if (!inside && sk_soil_nearest_node(s, x, y, &i, &j)) return press_node(s, rec, K, i, j, Z, work);
+  if (!inside && sk_soil_nearest_node(s, dx_deep, dy_deep, &i, &j))
+    return press_node(s, rec, K, i, j, z_deep, work);
   return SKOG_OK;
 }

@@ -49,7 +49,7 @@ static const soil_key soil_keys[] = {
     {"KPHI", SEC_PRESSURE_SINKAGE, F(k_phi), "N/m^(n+2)", {-2, -1, 1, 0, 0}, 0, 1e12, 0, 1515040,
      "Bekker's frictional modulus k_phi"},
     {"K_UNLOAD", SEC_PRESSURE_SINKAGE, F(k_unload), "Pa/m", {-1, 0, 0, 0, 1}, 0, 1e12, 1,
-     5.48e6, "unloading and reloading stiffness k_u: rebound p_max/k_u"},
+     2.5e7, "unloading and reloading stiffness k_u: rebound p_max/k_u"},
     {"COHESION", SEC_SHEAR, F(cohesion), "Pa", {0, 0, 0, 0, 1}, 0, 1e7, 0, 1720,
      "Mohr-Coulomb cohesion c"},
     {"FRICTION_ANGLE", SEC_SHEAR, F(friction_angle), "rad", {0, 0, 0, 1, 0}, 0, 1.4, 0,

@@ -63,6 +63,10 @@ typedef struct {
     double p_max; /* pressure at z_max, Pa */
     double depth; /* D: the total sinkage cannot exceed it (the firm base), m */
     double area;  /* A_e, m^2 */
+    /* the shear of §16 (tyre_slip.c), not the ring's concern */
+    double cohesion; /* c, Pa */
+    double tan_phi;  /* tan of the angle of internal friction */
+    double shear_k;  /* Janosi-Hanamoto K, m */
   } law;
 } sk_contact;
 

@@ -98,6 +98,22 @@ static void ground_tangents(const sk_wheel_frame *f, const double n[3], double t
   cross3(n, tx, ty);
 }
 
+/* The shear of an element on soil (§16): Mohr-Coulomb's limit A_e c +
+ * N tan(phi), mobilised by the shear displacement j = x |(s, tan alpha)|
+ * as 1 - exp(-j/K) (Janosi-Hanamoto), x the element's distance behind the
+ * leading edge, along the slip's direction as the friction cake's. */
+static void soil_shear(const sk_contact *c, double x, double s, double alpha, double *gx,
+                       double *gy) {
+  const sk_soil_law *l = &c->law;
+  double ta = tan(alpha), slip = hypot(s, ta);
+  *gx = *gy = 0;
+  if (!(slip > 0)) return;
+  double limit = l->area * l->cohesion + c->N * l->tan_phi;
+  double tau = limit * -expm1(-x * slip / l->shear_k);
+  *gx = tau * s / slip;
+  *gy = -tau * ta / slip;
+}
+
 void sk_ring_friction(skog_tyre *t, const sk_wheel_frame *f, double dt) {
   const double a = t->p.slip_a, b = t->p.slip_b, K = t->p.lateral_k;
   for (int j = 0; j < t->nd; j++) {
@@ -162,12 +178,26 @@ void sk_ring_friction(skog_tyre *t, const sk_wheel_frame *f, double dt) {
     double es = s / t->s_sat, ea = alpha / atan(t->q_sat);
     dr->sliding = es * es + ea * ea >= 1;
 
+    /* On soil (§16) the shear displacement grows from the contact's
+     * leading edge, where the tread first meets the ground. */
+    double lead = 0;
+    const int forward = V != 0 ? V > 0 : v >= 0;
+    for (int k = 0; k < dr->count; k++) {
+      double x = dot3(cs[k].q, tx);
+      if (k == 0 || (forward ? x > lead : x < lead)) lead = x;
+    }
     /* Each element's friction lies in its own tangent plane (§6). */
     const double mu_scale = t->p.mu_scale;
     for (int k = 0; k < dr->count; k++) {
       sk_contact *c = &cs[k];
       double etx[3], ety[3];
       ground_tangents(f, c->n, etx, ety);
+      if (c->soil) {
+        double gx, gy;
+        soil_shear(c, fabs(lead - dot3(c->q, tx)), s, alpha, &gx, &gy);
+        for (int m = 0; m < 3; m++) c->f[m] += gx * etx[m] + gy * ety[m];
+        continue;
+      }
       double g = mu_scale * c->mu * c->N;
       for (int m = 0; m < 3; m++) c->f[m] += g * (cx * etx[m] + cy * ety[m]);
     }

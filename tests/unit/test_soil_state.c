@@ -38,6 +38,13 @@ static void unmake(fixture *f) {
   free(f->z);
 }
 
+/* One element pressing at (x, y): a disc of one. */
+static int press(skog_soil *s, sk_soil_record *rec, double K, double x, double y, const double h[2],
+                 double hs, double hl, double Z, double *work) {
+  sk_soil_point pt = {x, y, Z, 0};
+  return sk_soil_press_disc(s, rec, K, &pt, 1, h, hs, hl, work);
+}
+
 static void undisturbed_soil_is_empty(void **state) {
   (void)state;
   fixture f;
@@ -70,7 +77,7 @@ static void pressed_footprint_rebounds(void **state) {
   const double K = sk_soil_modulus(f.s, 0.5), Z = 0.05, h[2] = {1, 0};
   sk_soil_record *rec = sk_soil_record_of(f.s, &f);
   double work = 0;
-  assert_int_equal(sk_soil_press(f.s, rec, K, 1.0, 0.5, h, 0.05, 0.05, Z, &work), SKOG_OK);
+  assert_int_equal(press(f.s, rec, K, 1.0, 0.5, h, 0.05, 0.05, Z, &work), SKOG_OK);
   const double n = f.p->n, ku = f.p->k_unload, pmax = K * pow(Z, n);
   double p, t;
   assert_int_equal(skog_soil_sinkage(f.s, 1.0, 0.5, &p, &t), SKOG_OK);
@@ -84,16 +91,15 @@ static void pressed_footprint_rebounds(void **state) {
   /* work: 25 cells of 4 cm^2, each the integral of K z^n from 0 to Z */
   assert_near(work, 25 * 4e-4 * K * pow(Z, n + 1) / (n + 1), 1e-12 * work);
   /* the law the node gives a tyre of the same width */
-  size_t i, j;
-  assert_true(sk_soil_nearest_node(f.s, 1.0, 0.5, &i, &j));
-  double zm, pm, zp;
-  sk_soil_node_law(f.s, i, j, K, &zm, &pm, &zp);
+  double zm, pm, zp, kun;
+  assert_true(sk_soil_law_at(f.s, 1.0, 0.5, K, &zm, &pm, &zp, &kun));
+  assert_true(kun == f.p->k_unload);
   assert_near(zm, Z, 0);
   assert_near(pm, pmax, 1e-9);
   assert_near(zp, p, 1e-15);
   /* a shallower load changes nothing; outside the footprint nothing moved */
   work = 0;
-  sk_soil_press(f.s, rec, K, 1.0, 0.5, h, 0.05, 0.05, 0.01, &work);
+  press(f.s, rec, K, 1.0, 0.5, h, 0.05, 0.05, 0.01, &work);
   assert_true(work == 0);
   skog_soil_sinkage(f.s, 1.2, 0.5, &p, &t);
   assert_true(p == 0);
@@ -106,11 +112,9 @@ static void never_below_the_depth(void **state) {
   make(&f, 51, 51, 0.02);
   const double h[2] = {0.6, 0.8}, K = sk_soil_modulus(f.s, 0.5);
   double work = 0;
-  sk_soil_press(f.s, NULL, K, 0.5, 0.5, h, 0.03, 0.03, 3.0, &work);
-  size_t i, j;
-  sk_soil_nearest_node(f.s, 0.5, 0.5, &i, &j);
-  double zm, pm, zp;
-  sk_soil_node_law(f.s, i, j, K, &zm, &pm, &zp);
+  press(f.s, NULL, K, 0.5, 0.5, h, 0.03, 0.03, 3.0, &work);
+  double zm, pm, zp, ku;
+  sk_soil_law_at(f.s, 0.5, 0.5, K, &zm, &pm, &zp, &ku);
   assert_true(zm == f.p->depth);
   skog_soil_stats st = SKOG_SOIL_STATS_INIT;
   skog_soil_stats_get(f.s, &st);
@@ -127,7 +131,7 @@ static void memory_follows_the_nodes_touched(void **state) {
   const double h[2] = {1, 0}, K = sk_soil_modulus(f.s, 0.5);
   double work = 0;
   for (double x = 5; x < 15; x += 0.05)
-    assert_int_equal(sk_soil_press(f.s, NULL, K, x, 20, h, 0.025, 0.3, 0.04, &work), SKOG_OK);
+    assert_int_equal(press(f.s, NULL, K, x, 20, h, 0.025, 0.3, 0.04, &work), SKOG_OK);
   skog_soil_stats st = SKOG_SOIL_STATS_INIT;
   skog_soil_stats_get(f.s, &st);
   print_message("strip: %zu nodes touched, %zu bytes of state; the grid has %d nodes\n",
@@ -148,7 +152,7 @@ static void saved_grids_hold_the_rut(void **state) {
   make(&f, 51, 51, 0.02);
   const double h[2] = {1, 0}, K = sk_soil_modulus(f.s, 0.5);
   double work = 0;
-  sk_soil_press(f.s, NULL, K, 0.5, 0.5, h, 0.1, 0.1, 0.05, &work);
+  press(f.s, NULL, K, 0.5, 0.5, h, 0.1, 0.1, 0.05, &work);
   char dir[] = "/tmp/skog-soil-XXXXXX", a[64], b[64];
   assert_non_null(mkdtemp(dir));
   snprintf(a, sizeof a, "%s/surface.grid", dir);

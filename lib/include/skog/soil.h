@@ -51,6 +51,13 @@ SKOG_API void skog_soil_free(skog_soil *soil);
 /* Undisturbed again: every node's sinkage and every tyre's record gone. */
 SKOG_API void skog_soil_reset(skog_soil *soil);
 
+/* skog_tyre_step over the soil's base, in series with the soil (§16), then
+ * the soil's state updated under the contact. Elements whose ground is an
+ * obstacle, or that lie off the grid, meet rigid ground. The tyre must use
+ * the ring (INTERRADIAL_MODEL = 1): SKOG_EUNSUPPORTED otherwise. */
+SKOG_API int skog_tyre_step_soil(skog_tyre *tyre, skog_soil *soil, const skog_wheel_state *wheel,
+                                 double dt, skog_tyre_output *out);
+
 /* The sinkage at (x, y) below the undisturbed surface, bilinear between
  * the nodes: plastic (the rut that stays) and total (plastic plus the
  * elastic part under the tyres' last steps). Either may be NULL.
