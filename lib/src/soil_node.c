@@ -13,6 +13,8 @@
 
 #include "soil_internal.h"
 
+#define SK_SOIL_TOE 1e-4 /* m: the linear toe of the virgin curve */
+
 double sk_soil_modulus(const skog_soil *s, double b) { return s->p.k_c / b + s->p.k_phi; }
 
 int sk_soil_nearest_node(const skog_soil *s, double x, double y, size_t *i, size_t *j) {
@@ -45,6 +47,16 @@ int sk_soil_law_at(const skog_soil *s, double x, double y, double K, double *z_m
     if (w == 0 || iu < 0 || iv < 0 || iu > (double)s->nx - 1 || iv > (double)s->ny - 1) continue;
     const sk_soil_node *nd = sk_soil_tiles_find(&s->tiles, (size_t)iu, (size_t)iv);
     if (nd) zm += w * nd->z_max;
+  }
+  if (zm < SK_SOIL_TOE) {
+    /* Bekker's curve starts with an unbounded slope when n < 1, which no
+     * Newton step resolves: below a tenth of a millimetre the virgin soil
+     * takes the chord's slope, springing back whole. */
+    *z_max = SK_SOIL_TOE;
+    *p_max = K * pow(SK_SOIL_TOE, s->p.n);
+    *z_p = 0;
+    *k_u = *p_max / SK_SOIL_TOE;
+    return 1;
   }
   *z_max = zm;
   *z_p = plastic(s, K, zm, p_max);
