@@ -75,4 +75,31 @@ void sk_crc32c_add(sk_crc32c *c, const void *data, size_t n) {
   c->state = add_tables((const uint32_t(*)[256])c->table, c->state, data, n);
 }
 
+/* Polynomials modulo P in the reflected form (bit 31 is x^0), as zlib's
+ * crc32_combine does: feeding the register n zero bits multiplies it by
+ * x^n mod P. */
+static uint32_t mult_mod_p(uint32_t a, uint32_t b) {
+  uint32_t m = 1u << 31, p = 0;
+  for (;;) {
+    if (a & m) {
+      p ^= b;
+      if ((a & (m - 1)) == 0) break;
+    }
+    m >>= 1;
+    b = b & 1 ? (b >> 1) ^ CRC32C_POLY : b >> 1;
+  }
+  return p;
+}
+
+void sk_crc32c_add_zeros(sk_crc32c *c, uint64_t n) {
+  uint32_t x2k = 1u << 30;    /* x^1 */
+  uint32_t op = 1u << 31;     /* x^0 */
+  for (int k = 0; k < 3; k++) x2k = mult_mod_p(x2k, x2k); /* x^8: one byte */
+  for (; n; n >>= 1) {
+    if (n & 1) op = mult_mod_p(x2k, op);
+    x2k = mult_mod_p(x2k, x2k);
+  }
+  c->state = mult_mod_p(op, c->state);
+}
+
 uint32_t sk_crc32c_value(const sk_crc32c *c) { return c->state ^ 0xFFFFFFFFu; }

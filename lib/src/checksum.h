@@ -23,6 +23,9 @@ void sk_crc32c_begin(sk_crc32c *c);
 void sk_crc32c_begin_portable(sk_crc32c *c);
 /* Adds n bytes of the message. */
 void sk_crc32c_add(sk_crc32c *c, const void *data, size_t n);
+/* Adds n zero bytes in O(log n) steps, as if each were added (a hole in a
+ * sparse file is read as zeros: its checksum needs no reading). */
+void sk_crc32c_add_zeros(sk_crc32c *c, uint64_t n);
 /* The CRC of every byte added so far (the context stays usable). */
 uint32_t sk_crc32c_value(const sk_crc32c *c);
 

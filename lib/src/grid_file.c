@@ -226,8 +226,11 @@ static void decode_header(const unsigned char *p, grid_header *h) {
 
 /* Everything about the header that decides the file's size, then the size
  * itself, then the checksum: nothing is allocated before all three pass. */
-static int check_layout(const unsigned char *p, size_t size, const char *name, grid_header *h,
-                        uint64_t *file_size, skog_error *err) {
+/* The header against the file's length: p holds the first min(size,
+ * GRID_HEADER_SIZE) bytes of a file of size bytes. *expected is the length
+ * the header implies. */
+static int check_sizes(const unsigned char *p, size_t size, const char *name, grid_header *h,
+                       uint64_t *expected_out, skog_error *err) {
   size_t have = size < GRID_MAGIC_SIZE ? size : GRID_MAGIC_SIZE;
   if (memcmp(p, GRID_MAGIC, have) != 0) {
     char seen[40];
@@ -295,16 +298,27 @@ static int check_layout(const unsigned char *p, size_t size, const char *name, g
                    "%s: trailing garbage: %" PRIu64 " bytes after the checksum (expected %" PRIu64
                    " bytes, found %zu)",
                    name, (uint64_t)size - expected, expected, size);
+  *expected_out = expected;
+  return SKOG_OK;
+}
 
+static int bad_checksum(const char *name, uint32_t stored, uint32_t computed, skog_error *err) {
+  return sk_fail(err, SKOG_EFORMAT,
+                 "%s: bad checksum: stored CRC-32C 0x%08" PRIX32 ", computed 0x%08" PRIX32
+                 " (the file is corrupt)",
+                 name, stored, computed);
+}
+
+static int check_layout(const unsigned char *p, size_t size, const char *name, grid_header *h,
+                        uint64_t *file_size, skog_error *err) {
+  uint64_t expected;
+  int rc = check_sizes(p, size, name, h, &expected, err);
+  if (rc != SKOG_OK) return rc;
   sk_crc32c crc;
   sk_crc32c_begin(&crc);
   sk_crc32c_add(&crc, p, (size_t)expected - GRID_CHECKSUM_SIZE);
   uint32_t stored = get_u32(p + expected - GRID_CHECKSUM_SIZE);
-  if (sk_crc32c_value(&crc) != stored)
-    return sk_fail(err, SKOG_EFORMAT,
-                   "%s: bad checksum: stored CRC-32C 0x%08" PRIX32 ", computed 0x%08" PRIX32
-                   " (the file is corrupt)",
-                   name, stored, sk_crc32c_value(&crc));
+  if (sk_crc32c_value(&crc) != stored) return bad_checksum(name, stored, sk_crc32c_value(&crc), err);
   *file_size = expected;
   return SKOG_OK;
 }
@@ -403,6 +417,86 @@ static uint64_t max_file_size(void) {
          (uint64_t)(GRID_BASE_LAYERS + 1u) * SK_GRID_MAX_NODES * 8u + GRID_CHECKSUM_SIZE;
 }
 
+/* Reads n bytes at off; 0, or an errno (EIO: the file ended first). */
+static int read_at(int fd, void *buf, size_t n, uint64_t off) {
+  size_t got = 0;
+  while (got < n) {
+    ssize_t r = pread(fd, (unsigned char *)buf + got, n - got, (off_t)(off + got));
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) return r < 0 ? errno : EIO;
+    got += (size_t)r;
+  }
+  return 0;
+}
+
+/* Files from this size on have their header and checksum checked through
+ * a small buffer before the memory for the whole is taken: a 4 KB sparse
+ * file whose header claims 2^28 nodes took 10.5 GB and 18-45 s before its
+ * checksum failed. */
+#define GRID_PRECHECK_FROM ((size_t)64 << 20)
+#define GRID_PRECHECK_CHUNK ((size_t)1 << 20)
+#if !defined(SEEK_DATA) && defined(__linux__)
+#define SEEK_DATA 3 /* Linux's values; glibc shows them only with _GNU_SOURCE */
+#define SEEK_HOLE 4
+#endif
+
+/* Where the next data after off starts and ends, below end: a sparse
+ * file's holes read as zeros, which the checksum takes without reading. */
+static void next_data(int fd, uint64_t off, uint64_t end, uint64_t *data, uint64_t *hole) {
+  *data = off, *hole = end;
+#if defined(SEEK_DATA) && defined(SEEK_HOLE)
+  off_t d = lseek(fd, (off_t)off, SEEK_DATA);
+  if (d < 0) {
+    if (errno == ENXIO) *data = end; /* only a hole up to the end */
+    return;                          /* else: no such seek here; all data */
+  }
+  *data = (uint64_t)d < end ? (uint64_t)d : end;
+  off_t h = lseek(fd, (off_t)*data, SEEK_HOLE);
+  if (h >= 0 && (uint64_t)h < end) *hole = (uint64_t)h;
+#else
+  (void)fd;
+#endif
+}
+
+static int precheck(int fd, const char *path, size_t size, skog_error *err) {
+  unsigned char head[GRID_HEADER_SIZE];
+  int e = read_at(fd, head, sizeof head, 0);
+  char why[128];
+  if (e) {
+    describe_errno(e, why, sizeof why);
+    return sk_fail(err, SKOG_EIO, "%s: cannot read the header: %s", path, why);
+  }
+  grid_header h;
+  uint64_t expected;
+  int rc = check_sizes(head, size, path, &h, &expected, err);
+  if (rc != SKOG_OK) return rc;
+  unsigned char *chunk = malloc(GRID_PRECHECK_CHUNK);
+  if (!chunk) return sk_fail(err, SKOG_ENOMEM, "%s: out of memory", path);
+  sk_crc32c crc;
+  sk_crc32c_begin(&crc);
+  const uint64_t body = expected - GRID_CHECKSUM_SIZE;
+  for (uint64_t off = 0; off < body && !e;) {
+    uint64_t data, hole;
+    next_data(fd, off, body, &data, &hole);
+    sk_crc32c_add_zeros(&crc, data - off);
+    for (off = data; off < hole && !e;) {
+      size_t n = hole - off < GRID_PRECHECK_CHUNK ? (size_t)(hole - off) : GRID_PRECHECK_CHUNK;
+      if (!(e = read_at(fd, chunk, n, off))) sk_crc32c_add(&crc, chunk, n), off += n;
+    }
+  }
+  unsigned char tail[GRID_CHECKSUM_SIZE];
+  if (!e) e = read_at(fd, tail, sizeof tail, body);
+  free(chunk);
+  /* the seeks for data moved the offset that the whole read starts from */
+  if (!e && lseek(fd, 0, SEEK_SET) != 0) e = errno;
+  if (e) {
+    describe_errno(e, why, sizeof why);
+    return sk_fail(err, SKOG_EIO, "%s: read failed: %s", path, why);
+  }
+  if (sk_crc32c_value(&crc) != get_u32(tail)) return bad_checksum(path, get_u32(tail), sk_crc32c_value(&crc), err);
+  return SKOG_OK;
+}
+
 int skog_terrain_load(const char *path, skog_terrain **out, skog_error *err) {
   sk_clear_error(err);
   if (!out) return sk_fail(err, SKOG_EINVAL, "out is NULL");
@@ -432,6 +526,11 @@ int skog_terrain_load(const char *path, skog_terrain **out, skog_error *err) {
                    path, (intmax_t)st.st_size, max_file_size());
   }
   size_t size = (size_t)st.st_size;
+  int checked = size >= GRID_PRECHECK_FROM ? precheck(fd, path, size, err) : SKOG_OK;
+  if (checked != SKOG_OK) {
+    close(fd);
+    return checked;
+  }
   unsigned char *buf = malloc(size ? size : 1);
   if (!buf) {
     close(fd);

@@ -237,6 +237,25 @@ static int remove_scratch(void **state) {
 
 /* --- CRC-32C ------------------------------------------------------------------ */
 
+/* Zeros added in O(log n) are the zeros added byte by byte (the sparse
+ * file's holes are checksummed that way), on both paths. */
+static void crc32c_add_zeros_equals_adding_zeros(void **state) {
+  (void)state;
+  static unsigned char zeros[70000];
+  const uint64_t counts[] = {0, 1, 3, 8, 1000, 4096, 65537, sizeof zeros};
+  for (int portable = 0; portable < 2; portable++)
+    for (size_t k = 0; k < sizeof counts / sizeof counts[0]; k++) {
+      sk_crc32c a, b;
+      if (portable) sk_crc32c_begin_portable(&a), sk_crc32c_begin_portable(&b);
+      else sk_crc32c_begin(&a), sk_crc32c_begin(&b);
+      sk_crc32c_add(&a, "123456789", 9), sk_crc32c_add(&b, "123456789", 9);
+      sk_crc32c_add(&a, zeros, (size_t)counts[k]);
+      sk_crc32c_add_zeros(&b, counts[k]);
+      sk_crc32c_add(&a, "x", 1), sk_crc32c_add(&b, "x", 1);
+      assert_int_equal(sk_crc32c_value(&a), sk_crc32c_value(&b));
+    }
+}
+
 static uint32_t crc_bitwise(const unsigned char *p, size_t n) { /* the definition */
   uint32_t r = 0xFFFFFFFFu;
   for (size_t k = 0; k < n; k++) {
@@ -775,6 +794,7 @@ int main(int argc, char **argv) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(crc32c_matches_published_check_values),
       cmocka_unit_test(crc32c_slicing_equals_bitwise_in_any_pieces),
+      cmocka_unit_test(crc32c_add_zeros_equals_adding_zeros),
       cmocka_unit_test_setup_teardown(layout_is_as_documented, make_scratch, remove_scratch),
       cmocka_unit_test_setup_teardown(round_trip_is_bit_exact_with_derived_cross, make_scratch,
                                       remove_scratch),
