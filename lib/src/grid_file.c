@@ -21,6 +21,7 @@
 
 #include "checksum.h"
 #include "error_report.h"
+#include "file_replace.h"
 #include "terrain_impl.h"
 
 _Static_assert(sizeof(double) == 8 && DBL_MANT_DIG == 53 && FLT_RADIX == 2,
@@ -406,9 +407,7 @@ int skog_terrain_load_memory(const void *data, size_t size, const char *name, sk
   return SKOG_OK;
 }
 
-static void describe_errno(int e, char *buf, size_t n) {
-  if (strerror_r(e, buf, n) != 0) snprintf(buf, n, "error %d", e);
-}
+static void describe_errno(int e, char *buf, size_t n) { sk_file_describe_errno(e, buf, n); }
 
 /* The largest file any valid grid can take; bigger ones are refused
  * before a byte is read. */
@@ -595,45 +594,6 @@ static void write_layer(grid_writer *w, const double *v, size_t n) {
   }
 }
 
-/* Creates a new file beside path, unique by process id and attempt, with
- * the mode a plain creat() would give (the umask applies). */
-static int create_temp(const char *path, char **tmp_out) {
-  size_t len = strlen(path) + 48;
-  char *tmp = malloc(len);
-  if (!tmp) return -ENOMEM;
-  for (unsigned attempt = 0; attempt < 100; attempt++) {
-    snprintf(tmp, len, "%s.tmp.%ld.%u", path, (long)getpid(), attempt);
-    int fd = open(tmp, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd >= 0) {
-      *tmp_out = tmp;
-      return fd;
-    }
-    if (errno != EEXIST) break;
-  }
-  int e = errno;
-  free(tmp);
-  return -e;
-}
-
-/* After the rename, flush the directory entry too (best effort: a failure
- * here cannot un-write a file that is already complete). */
-static void sync_directory(const char *path) {
-  const char *slash = strrchr(path, '/');
-  char *dir = slash ? malloc((size_t)(slash - path) + 2) : NULL;
-  if (slash && !dir) return;
-  if (dir) {
-    size_t n = slash == path ? 1 : (size_t)(slash - path);
-    memcpy(dir, path, n);
-    dir[n] = '\0';
-  }
-  int fd = open(dir ? dir : ".", O_RDONLY | O_CLOEXEC);
-  if (fd >= 0) {
-    (void)fsync(fd);
-    close(fd);
-  }
-  free(dir);
-}
-
 int skog_terrain_save(const skog_terrain *t, const char *path, skog_error *err) {
   sk_clear_error(err);
   if (!t || !path) return sk_fail(err, SKOG_EINVAL, "terrain or path is NULL");
@@ -689,7 +649,7 @@ int skog_terrain_save(const skog_terrain *t, const char *path, skog_error *err) 
 
   char why[128];
   char *tmp = NULL;
-  int fd = create_temp(path, &tmp);
+  int fd = sk_file_create_temp(path, &tmp);
   if (fd < 0) {
     free(head);
     describe_errno(-fd, why, sizeof why);
@@ -710,18 +670,12 @@ int skog_terrain_save(const skog_terrain *t, const char *path, skog_error *err) 
   put_u32(tail, sk_crc32c_value(&w.crc));
   write_bytes(&w, tail, sizeof tail);
 
-  const char *step = "write";
-  int e = w.error;
-  if (!e && fsync(fd) != 0) e = errno, step = "fsync";
-  if (close(fd) != 0 && !e) e = errno, step = "close";
-  if (!e && rename(tmp, path) != 0) e = errno, step = "rename";
+  const char *step;
+  int e = sk_file_commit(fd, tmp, path, w.error, &step);
+  free(tmp);
   if (e) {
-    unlink(tmp);
-    free(tmp);
     describe_errno(e, why, sizeof why);
     return sk_fail(err, SKOG_EIO, "%s: %s failed: %s", path, step, why);
   }
-  free(tmp);
-  sync_directory(path);
   return SKOG_OK;
 }

@@ -5,6 +5,7 @@
  * files is rejected with the right code and a "FILE:LINE: KEY: ..." message;
  * CRLF reads as LF; units convert; the shipped tyres load and stiffen with
  * pressure, and their flat-ground curve is that of the tyre class. */
+#include <dirent.h>
 #include <locale.h>
 #include <stdlib.h>
 #include <string.h>
@@ -821,6 +822,46 @@ static void docs_list_every_key_with_its_section_and_range(void **state) {
   free(doc);
 }
 
+/* skog_tyre_params_save: every key back bit-exactly, the comment first as
+ * "$" lines, nothing left beside the file; a folder that does not exist is
+ * SKOG_EIO naming the path, and an existing file is replaced whole or not
+ * at all. */
+static void save_writes_whole_files(void **state) {
+  (void)state;
+  skog_tyre_params *p = NULL, *q = NULL;
+  skog_error err;
+  assert_skog_ok(skog_tyre_params_default(&p, &err), &err);
+  assert_skog_ok(skog_tyre_params_set(p, "K1", 1.0 / 3.0 * 1e6, &err), &err);
+  char dir[] = "/tmp/skog_tyre_save_XXXXXX", path[96], bad[128];
+  assert_non_null(mkdtemp(dir));
+  snprintf(path, sizeof path, "%s/saved.tir", dir);
+  assert_skog_ok(skog_tyre_params_save(p, path, "fitted\nfrom two tables", &err), &err);
+  assert_skog_ok(skog_tyre_params_load(path, &q, &err), &err);
+  assert_same_params(p, q);
+  skog_tyre_params_free(q);
+  FILE *f = fopen(path, "r");
+  assert_non_null(f);
+  char line[256];
+  assert_non_null(fgets(line, sizeof line, f));
+  assert_string_equal(line, "$ fitted\n");
+  assert_non_null(fgets(line, sizeof line, f));
+  assert_string_equal(line, "$ from two tables\n");
+  fclose(f);
+  DIR *d = opendir(dir);
+  int entries = 0;
+  for (struct dirent *e; (e = readdir(d));) entries += e->d_name[0] != '.';
+  closedir(d);
+  assert_int_equal(entries, 1);
+  snprintf(bad, sizeof bad, "%s/no/such/folder.tir", dir);
+  assert_int_equal(skog_tyre_params_save(p, bad, NULL, &err), SKOG_EIO);
+  assert_non_null(strstr(err.message, bad));
+  assert_int_equal(skog_tyre_params_save(NULL, path, NULL, &err), SKOG_EINVAL);
+  assert_int_equal(skog_tyre_params_save(p, NULL, NULL, NULL), SKOG_EINVAL);
+  unlink(path);
+  rmdir(dir);
+  skog_tyre_params_free(p);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(default_is_valid_and_is_the_table),
@@ -838,6 +879,7 @@ int main(void) {
       cmocka_unit_test(bad_bytes_are_rejected),
       cmocka_unit_test(mutations_fail_cleanly),
       cmocka_unit_test(docs_list_every_key_with_its_section_and_range),
+      cmocka_unit_test(save_writes_whole_files),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

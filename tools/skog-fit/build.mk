@@ -13,7 +13,7 @@ SKOG_FIT_EIGEN := $(patsubst -I%,-isystem %,$(or $(shell pkg-config --cflags eig
 
 $(SKOG_FIT_BUILD)/%.o: tools/skog-fit/%.cpp $(SKOG_FIT_HDR)
 	@mkdir -p $(@D)
-	$(CXX) $(CPPFLAGS) -Itools/common -Ilib/src $(SKOG_FIT_EIGEN) $(CXXFLAGS_ALL) -c $< -o $@
+	$(CXX) $(CPPFLAGS) -Itools/common $(SKOG_FIT_EIGEN) $(CXXFLAGS_ALL) -c $< -o $@
 
 $(SKOG_FIT): $(SKOG_FIT_OBJ) $(RIG_COMMON_OBJ) $(LIB_A)
 	@mkdir -p $(@D)

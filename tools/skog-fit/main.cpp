@@ -21,7 +21,6 @@
 extern "C" {
 #include "outset.h"
 #include "rig_plot.h"
-#include "tyre_params.h"
 }
 
 using namespace skogfit;
@@ -483,34 +482,48 @@ int main(int argc, char **argv) {
     if (!finite) return error_exit(1, what + " fit is not finite (a value, its error or the residual): nothing written");
   }
 
-  // Outputs: every one to a temporary, all renamed at the end.
-  outfile tir, res;
+  // Outputs: every one to a temporary, all renamed at the end. The tyre
+  // file by the library's own writer, onto its reserved temporary.
+  char tir_tmp[4096 + 32];
+  outfile res;
   for (const Table &t : tables)
     if (outset_input(t.path.c_str()) != 0) return error_exit(1, outset_error());
   if (!start_path.empty() && outset_input(start_path.c_str()) != 0) return error_exit(1, outset_error());
-  if (outfile_open(&tir, out.c_str()) != 0) return error_exit(1, outset_error());
+  if (outset_reserve(out.c_str(), tir_tmp, sizeof tir_tmp) != 0) return error_exit(1, outset_error());
   if (outfile_open(&res, residuals_path.c_str()) != 0) {
-    outfile_abandon(&tir);
+    outset_drop(tir_tmp);
     return error_exit(1, outset_error());
   }
   auto abandon = [&](rig_plot *pl) {
-    outfile_abandon(&tir);
+    outset_drop(tir_tmp);
     outfile_abandon(&res);
     if (pl) rig_plot_abandon(pl);
   };
-  std::fprintf(tir.f, "$ Fitted by skog-fit (Skog %s), docs/skog-fit.md, from:\n", skog_version_string());
-  for (const Table &t : tables) std::fprintf(tir.f, "$   %s\n", t.path.c_str());
-  if (start_path.empty()) std::fputs("$ starting from the library's default tyre\n", tir.f);
-  else std::fprintf(tir.f, "$ starting from %s\n", start_path.c_str());
+  std::string comment;
+  char line[512];
+  std::snprintf(line, sizeof line, "Fitted by skog-fit (Skog %s), docs/skog-fit.md, from:\n", skog_version_string());
+  comment += line;
+  for (const Table &t : tables) comment += "  " + t.path + "\n";
+  comment += start_path.empty() ? std::string("starting from the library's default tyre\n")
+                                : "starting from " + start_path + "\n";
   for (const Fit &fit : fits)
-    for (size_t k = 0; k < fit.keys.size(); k++)
-      std::fprintf(tir.f, "$   %-20s %.10g +- %.3g (standard error)\n", fit.keys[k]->name, fit.value[k], fit.stderr_[k]);
-  for (const Fit &fit : fits)
-    std::fprintf(tir.f, "$   %s fit: RMS relative residual %.4g over %zd points\n",
-                 fit.kind == Kind::Force ? "spring" : "area", std::sqrt(fit.lm.s2), fit.lm.r.size());
-  if (sk_tyre_params_write(fitted.p, tir.f, "written by skog-fit") != SKOG_OK) {
+    for (size_t k = 0; k < fit.keys.size(); k++) {
+      std::snprintf(line, sizeof line, "  %-20s %.10g +- %.3g (standard error)\n", fit.keys[k]->name,
+                    fit.value[k], fit.stderr_[k]);
+      comment += line;
+    }
+  for (const Fit &fit : fits) {
+    std::snprintf(line, sizeof line, "  %s fit: RMS relative residual %.4g over %zd points\n",
+                  fit.kind == Kind::Force ? "spring" : "area", std::sqrt(fit.lm.s2), fit.lm.r.size());
+    comment += line;
+  }
+  comment += "written by skog-fit";
+  outset_hold_signals(); // the library's own temporary is not in the set
+  int saved = skog_tyre_params_save(fitted.p, tir_tmp, comment.c_str(), &e);
+  outset_release_signals();
+  if (saved != SKOG_OK) {
     abandon(nullptr);
-    return error_exit(1, out + ": cannot write");
+    return error_exit(1, std::string(e.message));
   }
   write_residuals(res.f, fits);
 
@@ -532,18 +545,12 @@ int main(int argc, char **argv) {
     }
   }
   // The file must read back as the set it came from.
-  std::fflush(tir.f);
   skog_tyre_params *check_raw = nullptr;
-  if (skog_tyre_params_load(tir.tmp, &check_raw, &e) != SKOG_OK) {
+  if (skog_tyre_params_load(tir_tmp, &check_raw, &e) != SKOG_OK) {
     abandon(plotting ? &plot : nullptr);
     return error_exit(1, out + ": the written file does not load: " + e.message);
   }
   skog_tyre_params_free(check_raw);
-  if (outfile_close(&tir) != 0) {
-    int err = errno;
-    abandon(plotting ? &plot : nullptr);
-    return error_exit(1, out + ": cannot write: " + std::strerror(err));
-  }
   if (outfile_close(&res) != 0) {
     int err = errno;
     if (plotting) rig_plot_abandon(&plot);

@@ -33,6 +33,14 @@ SKOG_API int skog_tyre_params_set(skog_tyre_params *params, const char *key, dou
 SKOG_API int skog_tyre_params_get(const skog_tyre_params *params, const char *key,
                                   double *value);
 SKOG_API void skog_tyre_params_free(skog_tyre_params *params);
+/* Writes params as a tyre property file with every key, which
+ * skog_tyre_params_load reads back as the same set, bit-exactly. comment
+ * (may be NULL) leads the file as "$" comment lines. Written to a
+ * temporary beside path and renamed over it when complete: path is never
+ * half-written, and a failure (SKOG_EIO, with the step and reason) leaves
+ * an existing file as it was. */
+SKOG_API int skog_tyre_params_save(const skog_tyre_params *params, const char *path,
+                                   const char *comment, skog_error *err);
 
 typedef struct skog_tyre skog_tyre;
 
