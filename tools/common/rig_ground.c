@@ -10,8 +10,8 @@
 #include <string.h>
 
 #include "rig_error.h"
+#include "tool_util.h"
 
-#define RIG_PI 3.14159265358979323846
 #define HALF_WIDTH 5.0   /* m, across the rig: wider than any tyre */
 #define STEP_LENGTH 100.0 /* m, how far the step's top runs on */
 
@@ -46,7 +46,7 @@ int rig_ground_build(const rig_ground *g, skog_terrain **out, skog_error *err) {
     if (g->kind == RIG_GROUND_CLEAT) {
       double half = 0.5 * g->height * sqrt(2.0);
       ob.centre[0] = g->offset;
-      ob.rotation[0] = cos(RIG_PI / 8), ob.rotation[2] = sin(RIG_PI / 8); /* 45 deg about y */
+      ob.rotation[0] = cos(TOOL_PI / 8), ob.rotation[2] = sin(TOOL_PI / 8); /* 45 deg about y */
       ob.rotation[1] = ob.rotation[3] = 0;
       ob.size[0] = half, ob.size[1] = HALF_WIDTH, ob.size[2] = half;
     } else {

@@ -7,6 +7,8 @@
 #include <math.h>
 #include <stdint.h>
 
+#include "tool_util.h"
+
 typedef struct {
   uint64_t s;
   int have_spare;
@@ -17,12 +19,7 @@ static inline void rig_rand_seed(rig_rand *r, uint64_t seed) {
   r->s = seed, r->have_spare = 0, r->spare = 0;
 }
 
-static inline uint64_t rig_rand_next(rig_rand *r) {
-  uint64_t z = (r->s += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
+static inline uint64_t rig_rand_next(rig_rand *r) { return tool_splitmix64(&r->s); }
 
 /* Uniform in (0, 1). */
 static inline double rig_rand_uniform(rig_rand *r) {
@@ -33,7 +30,7 @@ static inline double rig_rand_uniform(rig_rand *r) {
 static inline double rig_rand_normal(rig_rand *r) {
   if (r->have_spare) return r->have_spare = 0, r->spare;
   double u = rig_rand_uniform(r), v = rig_rand_uniform(r);
-  double m = sqrt(-2.0 * log(u)), a = 6.283185307179586 * v;
+  double m = sqrt(-2.0 * log(u)), a = 2 * TOOL_PI * v;
   r->spare = m * sin(a), r->have_spare = 1;
   return m * cos(a);
 }

@@ -7,8 +7,8 @@
 #include <string.h>
 
 #include "machine.h"
+#include "tool_util.h"
 
-#define PI 3.14159265358979323846
 
 void mc_inertia_eigen(const double I[6], double ev[3]) {
   /* Smith's closed form for a symmetric 3x3 matrix */
@@ -24,9 +24,9 @@ void mc_inertia_eigen(const double I[6], double ev[3]) {
     double ba = (a - q) / p, bb = (b - q) / p, bc = (c - q) / p, bd = d / p, be = e / p, bf = f / p;
     double det = ba * (bb * bc - bf * bf) - bd * (bd * bc - bf * be) + be * (bd * bf - bb * be);
     double r = det / 2;
-    double phi = r <= -1 ? PI / 3 : r >= 1 ? 0 : acos(r) / 3;
+    double phi = r <= -1 ? TOOL_PI / 3 : r >= 1 ? 0 : acos(r) / 3;
     double e1 = q + 2 * p * cos(phi);
-    double e3 = q + 2 * p * cos(phi + 2 * PI / 3);
+    double e3 = q + 2 * p * cos(phi + 2 * TOOL_PI / 3);
     ev[0] = e1, ev[1] = 3 * q - e1 - e3, ev[2] = e3;
   }
   /* ascending */

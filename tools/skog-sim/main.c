@@ -12,8 +12,8 @@
 #include "outset.h"
 #include "run.h"
 #include "sim.h"
+#include "tool_util.h"
 
-#define PI 3.14159265358979323846
 
 static const char usage[] =
     "usage: skog-sim --machine FILE --track GRID [--speed M/S] [--time S | --distance M]\n"
@@ -166,7 +166,7 @@ int main(int argc, char **argv) {
     } else if (strcmp(a, "--heading") == 0) {
       double h = number(a, v);
       if (fabs(h) > 360) die(2, "--heading: %s deg: must be in [-360, 360]", v);
-      cfg.heading = h * PI / 180;
+      cfg.heading = h * TOOL_PI / 180;
       cfg.has_heading = 1;
     } else if (strcmp(a, "--start") == 0) {
       char buf[128];

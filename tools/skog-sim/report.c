@@ -37,7 +37,7 @@ void run_write_summary(FILE *f, const sim *s, const sim_config *cfg, const run_r
             cfg->drop + 0.002);
   fprintf(f, "start_sum_fz_N      %.1f (tyre frames; world vertical %.1f)\n", r->start_sum_fz,
           r->start_sum_vertical);
-  fprintf(f, "heading_deg         %.3f\n", s->cfg.heading * 180 / SIM_PI);
+  fprintf(f, "heading_deg         %.3f\n", s->cfg.heading * 180 / TOOL_PI);
   fprintf(f, "speed_mps           %.3f\n", cfg->speed);
   fprintf(f, "dt_s                %.6g\n", cfg->dt);
   fprintf(f, "time_s              %.3f\n", r->t_end);

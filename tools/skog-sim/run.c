@@ -14,7 +14,7 @@
 #include "publish.h"
 #include "sim_internal.h"
 
-#define DEG (180.0 / SIM_PI)
+#define DEG (180.0 / TOOL_PI)
 
 static void angles_setup(const sim *s, run_angle_stats *a) {
   const mc_machine *m = sim_machine(s);

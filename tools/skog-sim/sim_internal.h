@@ -6,8 +6,8 @@
 
 #include "sim.h"
 #include "skog_ode_heightfield.h"
+#include "tool_util.h"
 
-#define SIM_PI 3.14159265358979323846
 #define SIM_MAX_CONTACTS 16 /* per wheel and step, --contact ode */
 
 typedef struct {

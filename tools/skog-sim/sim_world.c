@@ -46,7 +46,7 @@ static void mat_align(const double a[3], const double b[3], double R[9]) {
       double w[3] = {a[1] * u[2] - a[2] * u[1], a[2] * u[0] - a[0] * u[2], a[0] * u[1] - a[1] * u[0]};
       double n = sqrt(sim_dot(w, w));
       for (int k = 0; k < 3; k++) w[k] /= n;
-      mat_axis_angle(w, SIM_PI, R);
+      mat_axis_angle(w, TOOL_PI, R);
     }
     return;
   }
@@ -113,7 +113,7 @@ static int start_pose(sim *s, double R[9], double t[3], skog_error *err) {
   const mc_machine *m = &s->machine;
   const skog_grid_desc *g = &s->grid;
   if (!s->cfg.has_heading)
-    s->cfg.heading = (double)(g->ny - 1) * g->dy > (double)(g->nx - 1) * g->dx ? SIM_PI / 2 : 0;
+    s->cfg.heading = (double)(g->ny - 1) * g->dy > (double)(g->nx - 1) * g->dx ? TOOL_PI / 2 : 0;
   double ch = cos(s->cfg.heading), sh = sin(s->cfg.heading);
   double Rz[9] = {ch, -sh, 0, sh, ch, 0, 0, 0, 1};
   double xmax = g->x0 + (double)(g->nx - 1) * g->dx, ymax = g->y0 + (double)(g->ny - 1) * g->dy;

@@ -22,8 +22,8 @@
 
 #include "outset.h"
 #include "skog/skog.h"
+#include "tool_util.h"
 
-#define PI 3.14159265358979323846
 
 static const char usage[] =
     "usage: skog-track flat|slope|stone|stones -o FILE [OPTIONS]\n"
@@ -65,13 +65,7 @@ static double number(const char *opt, const char *v, double lo, double hi) {
 
 /* A small deterministic generator (splitmix64): the same seed, the same track
  * on every machine. */
-static double uniform(uint64_t *state) {
-  uint64_t z = (*state += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  z ^= z >> 31;
-  return (double)(z >> 11) / 9007199254740992.0;
-}
+static double uniform(uint64_t *state) { return (double)(tool_splitmix64(state) >> 11) / 9007199254740992.0; }
 
 int main(int argc, char **argv) {
   if (argc < 2) die(2, "a kind is required: flat, slope, stone or stones (see --help)");
@@ -127,7 +121,7 @@ int main(int argc, char **argv) {
 
   double *z = calloc(n, sizeof *z), *gx = calloc(n, sizeof *gx), *gy = calloc(n, sizeof *gy);
   if (!z || !gx || !gy) die(1, "out of memory for %zu nodes", n);
-  double slope = k_slope ? tan(angle * PI / 180) : 0;
+  double slope = k_slope ? tan(angle * TOOL_PI / 180) : 0;
   for (size_t j = 0; j < ny; j++)
     for (size_t i = 0; i < nx; i++) {
       double x = (double)i * cell, y = (double)j * cell;

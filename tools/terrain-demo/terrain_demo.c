@@ -16,10 +16,8 @@
 #include <time.h>
 
 #include "skog/skog.h"
+#include "tool_util.h"
 
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
 
 #define LENGTH 25.0
 #define WIDTH 5.0
@@ -30,11 +28,7 @@
 
 static uint64_t rng_state;
 static double uniform(double a, double b) {
-  uint64_t z = (rng_state += 0x9e3779b97f4a7c15ULL); /* splitmix64 */
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  z ^= z >> 31;
-  return a + (b - a) * (double)(z >> 11) * 0x1.0p-53;
+  return a + (b - a) * (double)(tool_splitmix64(&rng_state) >> 11) * 0x1.0p-53;
 }
 
 static double now(void) {
@@ -50,7 +44,7 @@ static int fail(const char *what, const skog_error *err) {
 
 /* The rolling ground under the stones. */
 static double ground(double x, double y) {
-  return 0.05 * sin(2 * M_PI * x / 9.0) + 0.02 * cos(2 * M_PI * (x + 2 * y) / 3.7);
+  return 0.05 * sin(2 * TOOL_PI * x / 9.0) + 0.02 * cos(2 * TOOL_PI * (x + 2 * y) / 3.7);
 }
 
 /* Heights of the strip: the ground, then each stone z = h (1 - r^2/R^2)
@@ -95,7 +89,7 @@ static int disc_contact(const skog_terrain *t, double x, double y, double *defle
   int n = 0;
   *deflection = 0;
   for (int i = 0; i < ELEMENTS; i++) {
-    double th = 2 * M_PI * i / ELEMENTS, u[3] = {cos(th), 0, sin(th)}, dist;
+    double th = 2 * TOOL_PI * i / ELEMENTS, u[3] = {cos(th), 0, sin(th)}, dist;
     if (skog_terrain_raycast(t, c, u, WHEEL_RADIUS, &dist, NULL) == SKOG_OK) {
       n++;
       *deflection = fmax(*deflection, WHEEL_RADIUS - dist);
@@ -197,7 +191,7 @@ int main(int argc, char **argv) {
   int hits = 0;
   for (int k = 0; k < N; k++) {
     double c[3] = {uniform(0, LENGTH), uniform(0, WIDTH), 0.7};
-    double a = uniform(-M_PI / 3, M_PI / 3), u[3] = {sin(a), 0, -cos(a)};
+    double a = uniform(-TOOL_PI / 3, TOOL_PI / 3), u[3] = {sin(a), 0, -cos(a)};
     if (skog_terrain_raycast(t, c, u, 1.0, &dist, NULL) == SKOG_OK) hits++, acc += dist;
   }
   double t_ray = (now() - t0) / N;
