@@ -43,5 +43,7 @@ mj --speed 1 --distance "$distance" --csv "$tmp/mujoco.csv" > "$tmp/drive.txt" |
   fail "skog-mjsim (driving) exited $?"
 "$py" plugins/mujoco/forwarder/compare_bogies.py "$tmp/ode.csv" "$tmp/mujoco.csv" ||
   fail "the bogie angles differ between the engines"
+grep -E '^(us_per_step|wall_s|steps)' "$tmp/ode.txt" | sed 's/^/ODE /'
+grep -E '^(wall_s|steps)' "$tmp/drive.txt" | sed 's/^/MuJoCo /'
 echo "real-time factor: ODE $(awk '$1 == "real_time_factor" { print $2 }' "$tmp/ode.txt")," \
   "MuJoCo $(awk '$1 == "real_time_factor" { print $2 }' "$tmp/drive.txt")"

@@ -1,7 +1,8 @@
 """A quarter-car rig over a cleat, with the tyre as an FMI 3.0 FMU driven
 from Python by fmpy: the master of docs/hosts.md.
 
-    python quarter_car.py skog_tyre.fmu [--load N] [--step S] [-o out.csv]
+    python quarter_car.py skog_tyre.fmu [--load N] [--step S] [--z0 M --omega0 RAD/S]
+                          [-o out.csv]
 
 The rig is skog-rig dynamic's (docs/skog-rig.md): a hub of mass load/g on
 a vertical slide with a damper c_s, carried along +x at constant speed
@@ -75,10 +76,11 @@ class TyreFMU:
 
 
 def run(fmu_path, tyre="forestry_600_55_26.5_100kPa.tir", load=25000.0, speed=1.0,
-        c_susp=20000.0, inertia=60.0, x_from=-1.5, x_to=1.5, h=1e-3, z0=0.6216, omega0=1.6):
+        c_susp=20000.0, inertia=60.0, x_from=-1.5, x_to=1.5, h=1e-3, z0=0.62, omega0=1.6):
     """The rig from x_from to x_to; returns rows (t, x, z, vz, omega, fz, fx, my).
     z0, omega0: the hub height and spin at the start (skog-rig dynamic's
-    first row is its static start)."""
+    first row is its static start; the defaults are near the 100 kPa
+    tyre's at 25 kN, and the rig settles on the 1.5 m before the cleat)."""
     mass = load / GRAVITY
     tyre_fmu = TyreFMU(fmu_path, dict(cleat_parameters(), tyreFile=tyre))
     axis = (0.0, 1.0, 0.0)
@@ -104,8 +106,8 @@ def main():
     ap.add_argument("fmu")
     ap.add_argument("--load", type=float, default=25000.0)
     ap.add_argument("--step", type=float, default=1e-3)
-    ap.add_argument("--z0", type=float, required=True, help="hub height at the start, m")
-    ap.add_argument("--omega0", type=float, required=True, help="wheel spin at the start, rad/s")
+    ap.add_argument("--z0", type=float, default=0.62, help="hub height at the start, m")
+    ap.add_argument("--omega0", type=float, default=1.6, help="wheel spin at the start, rad/s")
     ap.add_argument("-o", "--output", default="quarter_car.csv")
     args = ap.parse_args()
     rows = run(args.fmu, load=args.load, h=args.step, z0=args.z0, omega0=args.omega0)
@@ -115,7 +117,9 @@ def main():
             f.write(",".join("%.10g" % v for v in r) + "\n")
     shutil.move(f.name, args.output)
     fz = [r[5] for r in rows]
-    print("Fz %.1f to %.1f N over the cleat; wrote %s" % (min(fz), max(fz), args.output))
+    fx = [r[6] for r in rows]
+    print("Fz %.1f to %.1f N, Fx %.1f to %.1f N over the cleat; wrote %s"
+          % (min(fz[1000:]), max(fz), min(fx), max(fx), args.output))
 
 
 if __name__ == "__main__":

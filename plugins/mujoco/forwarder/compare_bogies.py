@@ -12,6 +12,7 @@ import sys
 import numpy as np
 
 ANGLES = ("bogie_fl_deg", "bogie_fr_deg", "bogie_rl_deg", "bogie_rr_deg", "articulation_roll_deg")
+SHOWN = ("articulation_deg",)  # held at 0 by both steering servos: printed, not checked
 
 
 def load(path):
@@ -30,13 +31,13 @@ def main():
     moving = o["distance_m"] > 0.05  # from the first metres on: both driving
     d = o["distance_m"][moving]
     bad = 0
-    for name in ANGLES:
+    for name in ANGLES + SHOWN:
         a = o[name][moving]
         b = np.interp(d, m["distance_m"], m[name])
         rms, worst = np.sqrt(np.mean((a - b) ** 2)), np.abs(a - b).max()
         print("%-22s ODE %6.2f..%6.2f  MuJoCo %6.2f..%6.2f  RMS %.2f  max %.2f deg  corr %.4f"
               % (name, a.min(), a.max(), b.min(), b.max(), rms, worst, np.corrcoef(a, b)[0, 1]))
-        bad += rms > args.max_rms or worst > args.max_abs
+        bad += name in ANGLES and (rms > args.max_rms or worst > args.max_abs)
     print("over %.2f m of track" % d[-1])
     sys.exit(1 if bad else 0)
 
