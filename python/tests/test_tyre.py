@@ -2,6 +2,7 @@
 arrays, and agreement with skog-rig static (the same library, so to the
 digits skog-rig prints)."""
 import csv
+import re
 import subprocess
 
 import numpy as np
@@ -11,11 +12,14 @@ import skog
 
 
 def test_params_get_set_and_errors(tyre_file, tmp_path):
+    text = tyre_file.read_text()
+    k1 = float(re.search(r"^K1\s*=\s*([0-9.eE+-]+)", text, re.M).group(1))
+    r0 = float(re.search(r"^UNLOADED_RADIUS\s*=\s*([0-9.eE+-]+)", text, re.M).group(1))
     p = skog.TyreParams.load(tyre_file)
-    assert p["UNLOADED_RADIUS"] == 0.66655 and p["discs"] == 5  # keys are case-insensitive
+    assert p["UNLOADED_RADIUS"] == r0 and p["discs"] == 5  # keys are case-insensitive
     q = p.copy()
-    q["K1"] = 20000
-    assert q["K1"] == 20000 and p["K1"] == 18800
+    q["K1"] = 2 * k1
+    assert q["K1"] == 2 * k1 and p["K1"] == k1  # the copy is a copy
     with pytest.raises(skog.UnknownKeyError) as e:
         p["NO_SUCH_KEY"] = 1
     assert "NO_SUCH_KEY" in str(e.value)
@@ -23,8 +27,7 @@ def test_params_get_set_and_errors(tyre_file, tmp_path):
         p["UNLOADED_RADIUS"] = -1
     assert "UNLOADED_RADIUS" in str(e.value)
     bad = tmp_path / "bad.tir"
-    bad.write_text(tyre_file.read_text().replace("K1                   = 18800",
-                                                 "K1                   = lots"))
+    bad.write_text(re.sub(r"^K1(\s*)=\s*[0-9.eE+-]+", r"K1\1= lots", text, flags=re.M))
     with pytest.raises(skog.SkogError) as e:
         skog.TyreParams.load(bad)
     assert str(bad) in str(e.value) and "K1" in str(e.value)  # file, line and key
