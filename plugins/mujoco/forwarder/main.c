@@ -8,12 +8,19 @@
  * summary and CSV), so that both engines start alike.
  *
  *   skog-mjsim --machine FILE --track GRID --origin X,Y,Z --rpy R,P,Y (deg)
- *              [--speed M/S] [--distance M | --time S] [--payload KG] [--settle S]
- *              --plugin-dir DIR --mjcf OUT.xml [--csv OUT.csv]
+ *              [--start-from SKOG_SIM.csv] [--speed M/S] [--distance M | --time S]
+ *              [--payload KG] [--settle S] --plugin-dir DIR --mjcf OUT.xml [--csv OUT.csv]
+ *
+ * --start-from (instead of --origin and --rpy): the state of the first row of a skog-sim CSV (its t = 0,
+ * the static equilibrium skog-sim solves for): the front frame's cg and
+ * roll, pitch, yaw, and the bogie and articulation angles; the root's
+ * pose follows from them. Without it the machine starts at --origin and
+ * --rpy with every joint at 0 (and settles).
  *
  * The CSV has skog-sim's first columns and its bogie and articulation
  * angle columns (same names), then sum_fz_N (the world-vertical tyre
  * forces). The last line printed: steps, wall time, real-time factor. */
+#define _POSIX_C_SOURCE 200809L /* strtok_r */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -28,13 +35,13 @@
 #define DEG (180.0 / 3.14159265358979323846)
 
 typedef struct {
-  const char *machine, *track, *plugin_dir, *mjcf, *csv;
+  const char *machine, *track, *plugin_dir, *mjcf, *csv, *start_csv;
   double origin[3], rpy[3], speed, distance, time, payload, settle;
 } options;
 
 static int usage(const char *why) {
-  fprintf(stderr, "skog-mjsim: %s\nusage: skog-mjsim --machine FILE --track GRID --origin X,Y,Z "
-          "--rpy R,P,Y --plugin-dir DIR --mjcf OUT.xml [--csv OUT.csv] [--speed M/S] "
+  fprintf(stderr, "skog-mjsim: %s\nusage: skog-mjsim --machine FILE --track GRID {--origin X,Y,Z "
+          "--rpy R,P,Y | --start-from SKOG_SIM.csv} --plugin-dir DIR --mjcf OUT.xml [--csv OUT.csv] [--speed M/S] "
           "[--distance M | --time S] [--payload KG] [--settle S]\n", why);
   return 2;
 }
@@ -57,6 +64,7 @@ static int parse(int argc, char **argv, options *o) {
     else if (!strcmp(a, "--plugin-dir")) o->plugin_dir = v;
     else if (!strcmp(a, "--mjcf")) o->mjcf = v;
     else if (!strcmp(a, "--csv")) o->csv = v;
+    else if (!strcmp(a, "--start-from")) o->start_csv = v;
     else if (!strcmp(a, "--origin")) { if (triple(v, o->origin)) return usage("--origin: X,Y,Z"); has_origin = 1; }
     else if (!strcmp(a, "--rpy")) { if (triple(v, o->rpy)) return usage("--rpy: R,P,Y in degrees"); has_rpy = 1; }
     else if (!strcmp(a, "--speed")) o->speed = atof(v);
@@ -66,8 +74,8 @@ static int parse(int argc, char **argv, options *o) {
     else if (!strcmp(a, "--settle")) o->settle = atof(v);
     else return usage(a);
   }
-  if (!o->machine || !o->track || !o->plugin_dir || !o->mjcf || !has_origin || !has_rpy)
-    return usage("--machine, --track, --origin, --rpy, --plugin-dir and --mjcf are required");
+  if (!o->machine || !o->track || !o->plugin_dir || !o->mjcf || (!(has_origin && has_rpy) && !o->start_csv))
+    return usage("--machine, --track, --plugin-dir, --mjcf and --origin with --rpy or --start-from are required");
   for (int k = 0; k < 3; k++) o->rpy[k] /= DEG;
   return 0;
 }
@@ -182,6 +190,108 @@ static double hfield_check(const mjModel *m, mjData *d, const char *track, doubl
   return worst;
 }
 
+/* The first data row of a skog-sim CSV, by column name. */
+static int csv_first_row(const char *path, char names[][48], double *values, int max) {
+  FILE *f = fopen(path, "r");
+  if (!f) return -1;
+  static char head[65536], row[65536];
+  int n = 0;
+  if (fgets(head, sizeof head, f) && fgets(row, sizeof row, f)) {
+    char *hs = NULL, *rs = NULL;
+    char *h = strtok_r(head, ",\n", &hs), *v = strtok_r(row, ",\n", &rs);
+    for (; h && v && n < max; h = strtok_r(NULL, ",\n", &hs), v = strtok_r(NULL, ",\n", &rs), n++) {
+      snprintf(names[n], 48, "%s", h);
+      values[n] = atof(v);
+    }
+  }
+  fclose(f);
+  return n;
+}
+
+static double column(char names[][48], const double *values, int n, const char *name, int *found) {
+  for (int k = 0; k < n; k++)
+    if (!strcmp(names[k], name)) return *found += 1, values[k];
+  return 0;
+}
+
+/* R = Rz(y) Ry(p) Rx(r), row-major. */
+static void rpy_matrix(double r, double p, double y, double R[9]) {
+  double cr = cos(r), sr = sin(r), cp = cos(p), sp = sin(p), cy = cos(y), sy = sin(y);
+  double M[9] = {cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,
+                 sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,
+                 -sp,     cp * sr,                cp * cr};
+  memcpy(R, M, sizeof M);
+}
+
+static void axis_angle(const double a[3], double t, double R[9]) {
+  double c = cos(t), s = sin(t), v = 1 - c;
+  double M[9] = {c + a[0] * a[0] * v,        a[0] * a[1] * v - a[2] * s, a[0] * a[2] * v + a[1] * s,
+                 a[1] * a[0] * v + a[2] * s, c + a[1] * a[1] * v,        a[1] * a[2] * v - a[0] * s,
+                 a[2] * a[0] * v - a[1] * s, a[2] * a[1] * v + a[0] * s, c + a[2] * a[2] * v};
+  memcpy(R, M, sizeof M);
+}
+
+static void mul(const double A[9], const double B[9], double C[9], int transpose_b) {
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) {
+      double s = 0;
+      for (int k = 0; k < 3; k++) s += A[3 * i + k] * (transpose_b ? B[3 * j + k] : B[3 * k + j]);
+      C[3 * i + j] = s;
+    }
+}
+
+/* skog-sim's t = 0 state onto the MuJoCo model: the joint angles by name,
+ * then the root (the steering joint's first part) so that the front frame
+ * (the assembly's body 0, whose cg and orientation the CSV gives) sits
+ * where skog-sim has it: R_front = R_root Rz(steer) Rx(roll), the
+ * universal's two hinges in MuJoCo's order. */
+static int start_from(const mjModel *m, mjData *d, const mc_machine *mc, const mc_assembly *a,
+                      const char *path) {
+  static char names[512][48];
+  static double values[512];
+  int n = csv_first_row(path, names, values, 512), found = 0;
+  if (n <= 0) return -1;
+  double cgw[3] = {column(names, values, n, "x_m", &found), column(names, values, n, "y_m", &found),
+                   column(names, values, n, "z_m", &found)};
+  double Rf[9];
+  rpy_matrix(column(names, values, n, "roll_deg", &found) / DEG,
+             column(names, values, n, "pitch_deg", &found) / DEG,
+             column(names, values, n, "yaw_deg", &found) / DEG, Rf);
+  if (found != 6) return -1;
+  for (int j = 0; j < m->njnt; j++) {
+    if (m->jnt_type[j] != mjJNT_HINGE) continue;
+    char col[64];
+    snprintf(col, sizeof col, "%s_deg", mj_id2name(m, mjOBJ_JOINT, j));
+    int f = 0;
+    double deg = column(names, values, n, col, &f);
+    if (f) d->qpos[m->jnt_qposadr[j]] = deg / DEG;
+  }
+  if (!mc->steering.present) return -1;
+  const mc_joint *u = &mc->joints[mc->steering.joint];
+  int yaw = mj_name2id(m, mjOBJ_JOINT, u->name);
+  char roll_name[48];
+  snprintf(roll_name, sizeof roll_name, "%s_roll", u->name);
+  int roll = mj_name2id(m, mjOBJ_JOINT, roll_name);
+  if (yaw < 0 || roll < 0) return -1;
+  double Ry[9], Rx[9], Rj[9], Rr[9];
+  axis_angle(u->axis1, d->qpos[m->jnt_qposadr[yaw]], Ry);
+  axis_angle(u->axis2, d->qpos[m->jnt_qposadr[roll]], Rx);
+  mul(Ry, Rx, Rj, 0);
+  mul(Rf, Rj, Rr, 1); /* R_root = R_front (Rz Rx)^T */
+  /* front cg = p_root + R_root anchor + R_front (cg - anchor) */
+  const double *cg = a->bodies[0].cg, *an = u->anchor;
+  double rel[3] = {cg[0] - an[0], cg[1] - an[1], cg[2] - an[2]}, p[3];
+  for (int i = 0; i < 3; i++)
+    p[i] = cgw[i] - (Rr[3 * i] * an[0] + Rr[3 * i + 1] * an[1] + Rr[3 * i + 2] * an[2]) -
+           (Rf[3 * i] * rel[0] + Rf[3 * i + 1] * rel[1] + Rf[3 * i + 2] * rel[2]);
+  int root = 0; /* the free joint is the first */
+  mjtNum q[4];
+  mju_mat2Quat(q, Rr);
+  for (int i = 0; i < 3; i++) d->qpos[m->jnt_qposadr[root] + i] = p[i];
+  for (int i = 0; i < 4; i++) d->qpos[m->jnt_qposadr[root] + 3 + i] = q[i];
+  return 0;
+}
+
 static double sum_fz(const mjModel *m, const mjData *d, const run *r) {
   double s = 0;
   for (int i = 0; i < r->mc->nwheels; i++) s += skog_mujoco_output(m, d, r->instance[i])[SKOG_MJ_FORCE + 2];
@@ -211,6 +321,8 @@ int main(int argc, char **argv) {
   if (!d || setup(m, &mc, &a, &r) != 0)
     return fprintf(stderr, "skog-mjsim: %s: the model lacks a joint, body or actuator\n", o.mjcf), 1;
 
+  if (o.start_csv && start_from(m, d, &mc, &a, o.start_csv) != 0)
+    return fprintf(stderr, "skog-mjsim: %s: not a skog-sim CSV of this machine\n", o.start_csv), 1;
   mj_forward(m, d);
   printf("hfield_vs_grid_max_m %.3g (at %s nodes)\n", hfield_check(m, d, o.track, cfg.hfield_cell), "400");
   FILE *csv = o.csv ? fopen(o.csv, "w") : NULL;
