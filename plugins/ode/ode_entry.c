@@ -22,6 +22,8 @@ static const skog_ode_plugin sk_ode_table = {
     sk_ode_last_error,
     sk_ode_wheel_count,
     sk_ode_set_threads,
+    sk_ode_set_soil,
+    sk_ode_soil_info,
 };
 
 /* Every version up to ours is served: the table only grows at the end, so

@@ -38,6 +38,7 @@ struct skog_ode {
   skog_error error; /* outcome of the last attach or step */
   sk_ode_pool *pool; /* NULL: the tyres are stepped on the host's thread */
   double dt;         /* of the step in progress, for the pool's parts */
+  skog_soil *soil;   /* the host's, or NULL: the tyres step on the terrain */
 };
 
 /* Stores code and a printf-formatted message in err (if not NULL) and
@@ -59,5 +60,7 @@ void sk_ode_destroy(skog_ode *ode);
 int sk_ode_last_error(const skog_ode *ode, skog_error *err);
 int sk_ode_wheel_count(const skog_ode *ode);
 int sk_ode_set_threads(skog_ode *ode, int threads, skog_error *err);
+int sk_ode_set_soil(skog_ode *ode, skog_soil *soil, skog_error *err);
+int sk_ode_soil_info(const skog_ode *ode, int wheel_index, skog_soil_tyre_info *info);
 
 #endif

@@ -57,7 +57,8 @@ static void step_part(void *ctx, int part, int parts) {
     sk_ode_wheel *w = &ode->wheels[i];
     if (w->bad_state) continue;
     w->next = (skog_tyre_output)SKOG_TYRE_OUTPUT_INIT;
-    w->rc = skog_tyre_step(w->tyre, ode->terrain, &w->ws, ode->dt, &w->next);
+    w->rc = ode->soil ? skog_tyre_step_soil(w->tyre, ode->soil, &w->ws, ode->dt, &w->next)
+                      : skog_tyre_step(w->tyre, ode->terrain, &w->ws, ode->dt, &w->next);
   }
 }
 
@@ -77,7 +78,8 @@ int sk_ode_step(skog_ode *ode, double dt) {
     if (!read_wheel_state(w, &w->ws, &w->bad_state) && !w->bad_state) w->bad_state = "state";
   }
   ode->dt = dt;
-  if (ode->pool)
+  /* A soil's state is shared by its tyres: one after another, in order. */
+  if (ode->pool && !ode->soil)
     sk_ode_pool_run(ode->pool);
   else
     step_part(ode, 0, 1);
@@ -126,4 +128,17 @@ int sk_ode_set_threads(skog_ode *ode, int threads, skog_error *err) {
   if (rc != SKOG_OK)
     return sk_ode_fail(err, rc, "skog_ode set_threads: cannot start %d threads", threads - 1);
   return SKOG_OK;
+}
+
+int sk_ode_set_soil(skog_ode *ode, skog_soil *soil, skog_error *err) {
+  if (!ode) return sk_ode_fail(err, SKOG_EINVAL, "skog_ode set_soil: instance is NULL");
+  ode->soil = soil;
+  sk_ode_clear_error(err);
+  return SKOG_OK;
+}
+
+int sk_ode_soil_info(const skog_ode *ode, int wheel_index, skog_soil_tyre_info *info) {
+  if (!ode || !info || wheel_index < 0 || wheel_index >= ode->count) return SKOG_EINVAL;
+  if (!ode->soil) return SKOG_EKEY;
+  return skog_soil_tyre_info_get(ode->soil, ode->wheels[wheel_index].tyre, info);
 }

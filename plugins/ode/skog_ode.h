@@ -108,6 +108,19 @@ typedef struct {
    * bit-identical to one thread. SKOG_ERANGE, or SKOG_ENOMEM if the threads
    * cannot be started (the instance then steps on one). */
   int (*set_threads)(skog_ode *ode, int threads, skog_error *err);
+
+  /* --- added for soft ground (libskog 0.2, still ABI version 1) --- */
+
+  /* The tyres step on soil (skog_tyre_step_soil) instead of the
+   * instance's terrain; NULL: back to the terrain. The soil stays the
+   * host's and must outlive its use here. A soil has state, so its tyres
+   * are stepped one after another in the order of attachment, whatever
+   * set_threads asked: the run is the same on any number of threads. */
+  int (*set_soil)(skog_ode *ode, skog_soil *soil, skog_error *err);
+
+  /* What the soil knows of a wheel's tyre (sinkage, compaction
+   * resistance): SKOG_EKEY when it has not stepped on the soil. */
+  int (*soil_info)(const skog_ode *ode, int wheel_index, skog_soil_tyre_info *info);
 } skog_ode_plugin;
 
 /* The table for a host compiled against host_abi_version, or NULL when the

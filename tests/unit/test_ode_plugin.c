@@ -109,6 +109,10 @@ static void entry_serves_only_known_abis(void **state) {
   assert_non_null(api->wheel_count);
   assert_true(api->struct_size >= offsetof(skog_ode_plugin, set_threads) + sizeof api->set_threads);
   assert_non_null(api->set_threads);
+  /* soft ground, appended for libskog 0.2 */
+  assert_true(api->struct_size >= offsetof(skog_ode_plugin, soil_info) + sizeof api->soil_info);
+  assert_non_null(api->set_soil);
+  assert_non_null(api->soil_info);
   /* The same table every time: it is static and shared. */
   assert_ptr_equal(p->entry(SKOG_ODE_ABI_VERSION), api);
   assert_null(p->entry(0));

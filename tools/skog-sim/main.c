@@ -53,6 +53,9 @@ static const char usage[] =
     "  --drawbar N        a pull of N newtons against the travel, on the rear frame\n"
     "  --tyre-set KEY=V   override a tyre property on every wheel (repeatable)\n"
     "  --mu MU            friction of --contact ode (default: the grid's)\n"
+    "  --soil FILE        soft ground: a soil file (soils/*.soil) over the track (docs/soil.md)\n"
+    "  --rut OUT.grid     with --soil: the rutted surface as a grid file, and OUT.png of the\n"
+    "                     rut depth\n"
     "  --quiet            do not print the summary\n"
     "  --help             this text\n";
 
@@ -95,6 +98,7 @@ int main(int argc, char **argv) {
   sim_config cfg;
   sim_config_default(&cfg);
   run_options ro = {0};
+  const char *rut = NULL;
   ro.csv_interval = 0.01;
   const char *lcm = NULL;
   int quiet = 0, have_speed = 0;
@@ -192,10 +196,13 @@ int main(int argc, char **argv) {
     } else if (strcmp(a, "--mu") == 0) {
       cfg.ode_mu = number(a, v);
       if (!(cfg.ode_mu > 0 && cfg.ode_mu <= 10)) die(2, "--mu: %s: must be in (0, 10]", v);
-    } else die(2, "%s: unknown option (see --help)", a);
+    } else if (strcmp(a, "--soil") == 0) cfg.soil_path = v;
+    else if (strcmp(a, "--rut") == 0) rut = v;
+    else die(2, "%s: unknown option (see --help)", a);
   }
   if (!cfg.machine_path) die(2, "--machine FILE is required (see --help)");
   if (!cfg.track_path) die(2, "--track GRID is required (see --help)");
+  if (rut && !cfg.soil_path) die(2, "--rut needs --soil");
   if (ro.time_limit > 0 && ro.distance_limit > 0) die(2, "--time and --distance exclude each other");
   if (cfg.follow_line && cfg.steer_path) die(2, "--follow-line and --steer exclude each other");
   ro.lcm_url = lcm;
@@ -203,7 +210,8 @@ int main(int argc, char **argv) {
 
   outset_cleanup_on_signals();
   /* no output may overwrite what the run reads */
-  const char *inputs[] = {cfg.machine_path, cfg.track_path, cfg.steer_path, cfg.plugin_path};
+  const char *inputs[] = {cfg.machine_path, cfg.track_path, cfg.steer_path, cfg.plugin_path,
+                          cfg.soil_path};
   for (size_t k = 0; k < sizeof inputs / sizeof inputs[0]; k++)
     if (outset_input(inputs[k])) die(2, "%s", outset_error());
   dSetErrorHandler(ode_fatal);
@@ -226,6 +234,17 @@ int main(int argc, char **argv) {
     if (outfile_close(&o)) die(1, "%s: cannot write: %s", ro.summary_path, strerror(errno));
   }
   if (ro.plot_prefix && run_plot(s, &cfg, &r, ro.plot_prefix, &err)) die(1, "%s", err.message);
+  if (rut) {
+    /* the rutted surface, atomically into the temporary outset reserved,
+     * and the picture of the rut depth beside it */
+    char tmp[4200], png[4200];
+    if (outset_reserve(rut, tmp, sizeof tmp)) die(1, "%s", outset_error());
+    if (skog_soil_save(sim_soil(s), tmp, &err)) die(1, "--rut: %s", err.message);
+    size_t n = strlen(rut);
+    int ext = n > 5 && strcmp(rut + n - 5, ".grid") == 0;
+    snprintf(png, sizeof png, "%.*s.png", (int)(ext ? n - 5 : n), rut);
+    if (run_rut_png(s, &r, png, &err)) die(1, "%s", err.message);
+  }
   /* every output is complete: only now is any of them put in place */
   if (outset_publish()) die(1, "%s", outset_error());
   if (!quiet) run_write_summary(stdout, s, &cfg, &r);

@@ -127,3 +127,50 @@ int run_plot(const sim *s, const sim_config *cfg, const run_result *r, const cha
   if (!rc) rc = one_plot(s, cfg, r, prefix, MC_ROLE_BOGIE_REAR, "rear", err);
   return rc;
 }
+
+/* --rut: the rut depth (mm) over the box of the wheels' tracks, 0.5 m
+ * around, sampled at most 400 x 400, as an image. */
+int run_rut_png(const sim *s, const run_result *r, const char *png, skog_error *err) {
+  double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+  for (int i = 0; i < sim_wheel_count(s); i++)
+    for (size_t k = 0; k < r->ntrack[i]; k++)
+      for (int a = 0; a < 2; a++) {
+        lo[a] = fmin(lo[a], r->track[i][2 * k + a] - 0.5);
+        hi[a] = fmax(hi[a], r->track[i][2 * k + a] + 0.5);
+      }
+  if (!(lo[0] < hi[0] && lo[1] < hi[1])) return fail(err, SKOG_EINVAL, "--rut: no track to draw", NULL);
+  char tmp_png[4200], data[4200], script[4200];
+  if (outset_reserve(png, tmp_png, sizeof tmp_png)) return fail(err, SKOG_EIO, outset_error(), NULL);
+  if (outset_scratch(png, data, sizeof data) || outset_scratch(png, script, sizeof script)) {
+    outset_drop(tmp_png), outset_drop(data);
+    return fail(err, SKOG_EIO, outset_error(), NULL);
+  }
+  double h = fmax(fmax(hi[0] - lo[0], hi[1] - lo[1]) / 400, fmin(s->grid.dx, s->grid.dy));
+  FILE *d = fopen(data, "w"), *g = fopen(script, "w");
+  int rc = d && g ? SKOG_OK : fail(err, SKOG_EIO, "cannot write a scratch file for", png);
+  for (double y = lo[1]; rc == SKOG_OK && y <= hi[1]; y += h) {
+    for (double x = lo[0]; x <= hi[0]; x += h) {
+      double p = 0;
+      skog_soil_sinkage(sim_soil(s), x, y, &p, NULL);
+      fprintf(d, "%.4f %.4f %.2f\n", x, y, 1000 * p);
+    }
+    fputc('\n', d);
+  }
+  if (g) {
+    fprintf(g, "set terminal pngcairo size 1200,500\nset output ");
+    quoted(g, tmp_png);
+    fprintf(g, "\nset title 'rut depth (mm)'\nset xlabel 'x (m)'\nset ylabel 'y (m)'\n"
+               "set size ratio -1\nset palette defined (0 'white', 1 'yellow', 2 'red', 3 'black')\n"
+               "plot ");
+    quoted(g, data);
+    fprintf(g, " using 1:2:3 with image notitle\n");
+  }
+  if (d && fclose(d) != 0 && rc == SKOG_OK) rc = fail(err, SKOG_EIO, "cannot write", data);
+  if (g && fclose(g) != 0 && rc == SKOG_OK) rc = fail(err, SKOG_EIO, "cannot write", script);
+  if (rc == SKOG_OK && gnuplot(script) != 0)
+    rc = fail(err, SKOG_EIO, "gnuplot failed (is gnuplot with pngcairo installed?) for", png);
+  outset_drop(data);
+  outset_drop(script);
+  if (rc) outset_drop(tmp_png);
+  return rc;
+}

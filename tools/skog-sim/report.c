@@ -64,6 +64,31 @@ void run_write_summary(FILE *f, const sim *s, const sim_config *cfg, const run_r
   }
   fprintf(f, "sum_mean_fz_N       %.1f\n", all_fz);
   fprintf(f, "mean_pressure_kPa   %.2f\n", all_n ? all_p / (double)all_n / 1000 : 0);
+  if (sim_soil(s)) {
+    /* soft ground: the rut under each wheel's track, what each tyre sank,
+     * and the work that sank the soil per metre rolled */
+    skog_soil_stats st = SKOG_SOIL_STATS_INIT;
+    skog_soil_stats_get(sim_soil(s), &st);
+    fprintf(f, "\nsoil                %s\n", cfg->soil_path);
+    fprintf(f, "%-8s %12s %11s %13s %12s %15s\n", "wheel", "rut_mean_m", "rut_max_m",
+            "sinkage_max_m", "compaction_J", "compaction_R_N");
+    double work = 0, dist = 0;
+    for (int i = 0; i < m->nwheels; i++) {
+      double mean, max;
+      run_rut_under(s, r, i, &mean, &max);
+      skog_soil_tyre_info in = SKOG_SOIL_TYRE_INFO_INIT;
+      sim_soil_info(s, i, &in);
+      fprintf(f, "%-8s %12.4f %11.4f %13.4f %12.1f %15.1f\n", m->wheels[i].name, mean, max,
+              r->sinkage_max[i], in.compaction_work,
+              in.distance > 0 ? in.compaction_work / in.distance : 0);
+      work += in.compaction_work, dist += in.distance;
+    }
+    fprintf(f, "rut_depth_max_m     %.4f\n", st.rut_depth_max);
+    fprintf(f, "compaction_work_J   %.1f\n", st.compaction_work);
+    fprintf(f, "compaction_R_N      %.1f (all wheels, per metre each rolled)\n",
+            dist > 0 ? work / dist * m->nwheels : 0);
+    fprintf(f, "soil_nodes_touched  %zu (%zu bytes of state)\n", st.nodes_touched, st.state_bytes);
+  }
   fprintf(f, "\n%-20s %9s %9s %9s\n", "angle", "min_deg", "max_deg", "range_deg");
   for (int k = 0; k < r->angles.njoint; k++) {
     double lo = r->angles.min[k], hi = r->angles.max[k];

@@ -91,11 +91,34 @@ static int keep_row(run_result *r, const sim *s) {
   return 0;
 }
 
+/* Wheel i's centre, when it has moved RUN_TRACK_STEP from the last point. */
+static void keep_track(run_result *r, const sim *s, int i) {
+  double c[3];
+  sim_wheel_centre(s, i, c);
+  size_t n = r->ntrack[i];
+  if (n > 0 && hypot(c[0] - r->track[i][2 * n - 2], c[1] - r->track[i][2 * n - 1]) < RUN_TRACK_STEP)
+    return;
+  if (n == r->track_cap[i]) {
+    size_t cap = n ? 2 * n : 256;
+    double *t = realloc(r->track[i], 2 * cap * sizeof *t);
+    if (!t) return; /* the rut statistics then stop short; never wrong */
+    r->track[i] = t, r->track_cap[i] = cap;
+  }
+  r->track[i][2 * n] = c[0], r->track[i][2 * n + 1] = c[1];
+  r->ntrack[i] = n + 1;
+}
+
 static void gather(run_result *r, const sim *s) {
   int n = sim_wheel_count(s);
   for (int i = 0; i < n; i++) {
     sim_wheel_out w;
     sim_wheel(s, i, &w);
+    if (sim_soil(s)) {
+      keep_track(r, s, i);
+      skog_soil_tyre_info in = SKOG_SOIL_TYRE_INFO_INIT;
+      if (sim_soil_info(s, i, &in) == SKOG_OK && in.sinkage > r->sinkage_max[i])
+        r->sinkage_max[i] = in.sinkage;
+    }
     run_wheel_stats *st = &r->wheel[i];
     if (w.fz > st->peak_fz) st->peak_fz = w.fz;
     if (fabs(w.fx) > st->peak_fx) st->peak_fx = fabs(w.fx);
@@ -228,8 +251,24 @@ int run_simulation(sim *s, const run_options *o, run_result *r, skog_error *err)
 }
 
 void run_result_free(run_result *r) {
+  for (int k = 0; k < MC_MAX_WHEELS; k++) free(r->track[k]), r->track[k] = NULL, r->ntrack[k] = 0;
   free(r->row_distance);
   free(r->row_time);
   for (int k = 0; k < RUN_MAX_ANGLES; k++) free(r->row_angle[k]);
   memset(r, 0, sizeof *r);
+}
+
+void run_rut_under(const sim *s, const run_result *r, int wheel, double *mean, double *max) {
+  double sum = 0, top = 0;
+  size_t n = 0;
+  for (size_t k = 0; k < r->ntrack[wheel]; k++) {
+    double p;
+    if (skog_soil_sinkage(sim_soil(s), r->track[wheel][2 * k], r->track[wheel][2 * k + 1], &p,
+                          NULL) != SKOG_OK)
+      continue;
+    sum += p, n++;
+    if (p > top) top = p;
+  }
+  *mean = n ? sum / (double)n : 0;
+  *max = top;
 }

@@ -49,7 +49,13 @@ typedef struct {
   double *row_time;
   double *row_distance;
   double *row_angle[RUN_MAX_ANGLES];
+  /* --soil: each wheel's track, a point every RUN_TRACK_STEP of its travel */
+  size_t ntrack[MC_MAX_WHEELS], track_cap[MC_MAX_WHEELS];
+  double *track[MC_MAX_WHEELS]; /* x, y pairs */
+  double sinkage_max[MC_MAX_WHEELS]; /* m: the deepest sinkage under each tyre */
 } run_result;
+
+#define RUN_TRACK_STEP 0.05 /* m */
 
 int run_simulation(sim *s, const run_options *o, run_result *r, skog_error *err);
 void run_result_free(run_result *r);
@@ -59,6 +65,11 @@ void run_write_summary(FILE *f, const sim *s, const sim_config *cfg, const run_r
 
 /* Two PNGs by gnuplot: PREFIX-front-bogies.png and PREFIX-rear-bogies.png,
  * the bogie angles against distance (the report's Fig. 52-55). */
+/* --soil: the rut depth under each wheel's track (mean, max, m). */
+void run_rut_under(const sim *s, const run_result *r, int wheel, double *mean, double *max);
+/* --rut: PNG of the rut depth over the tracks' area (gnuplot). */
+int run_rut_png(const sim *s, const run_result *r, const char *png, skog_error *err);
+
 int run_plot(const sim *s, const sim_config *cfg, const run_result *r, const char *prefix,
              skog_error *err);
 /* SKOG_OK when gnuplot can be run: checked before a run, not after it. */

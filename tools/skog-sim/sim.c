@@ -92,6 +92,12 @@ int sim_create(const sim_config *cfg, sim **out, skog_error *err) {
       rc = fail(err, SKOG_EUNSUPPORTED, "%s: not a grid terrain%s", cfg->track_path, "");
     s->mu0 = s->grid.mu ? s->grid.mu[0] : s->grid.mu_default;
   }
+  if (!rc && cfg->soil_path) {
+    if (cfg->contact != SIM_CONTACT_SKOG)
+      rc = fail(err, SKOG_EUNSUPPORTED, "--soil: needs --contact skog (the Skog tyre)%s%s", "", "");
+    if (!rc) rc = skog_soil_params_load(cfg->soil_path, &s->soil_params, err);
+    if (!rc) rc = skog_soil_create(s->terrain, s->soil_params, &s->soil, err);
+  }
   if (!rc) rc = sim_world_build(s, err);
   if (!rc) rc = sim_contact_setup(s, err);
   if (!rc && cfg->contact != SIM_CONTACT_NONE && cfg->drop == 0) rc = sim_start_at_rest(s, err);
@@ -109,6 +115,8 @@ void sim_destroy(sim *s) {
   /* the plug-in's instance before the bodies it holds, the heightfield
    * (geom, then data) before the space it is in */
   if (s->plugin.handle) sim_plugin_unload(&s->plugin);
+  skog_soil_free(s->soil);
+  skog_soil_params_free(s->soil_params);
   sim_contact_free(s);
   sim_world_free(s);
   for (int i = 0; i < MC_MAX_WHEELS; i++) skog_tyre_params_free(s->tyre[i]);
@@ -263,4 +271,11 @@ int sim_at_edge(const sim *s) {
 
 void sim_timing(const sim *s, double *tyre_s, double *ode_s, long *steps) {
   *tyre_s = s->tyre_seconds, *ode_s = s->ode_seconds, *steps = s->steps;
+}
+
+const skog_soil *sim_soil(const sim *s) { return s->soil; }
+
+int sim_soil_info(const sim *s, int i, skog_soil_tyre_info *info) {
+  if (!s->soil || !s->plugin.inst) return SKOG_EKEY;
+  return s->plugin.api->soil_info(s->plugin.inst, s->plugin.index[i], info);
 }

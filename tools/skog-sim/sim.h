@@ -44,6 +44,7 @@ typedef struct {
   char tyre_key[SIM_MAX_TYRE_SET][32];
   double tyre_value[SIM_MAX_TYRE_SET];
   double ode_mu;           /* friction of --contact ode; <= 0: the grid's */
+  const char *soil_path;   /* NULL: hard ground; else a soil file over the track (§16) */
 } sim_config;
 
 void sim_config_default(sim_config *c);
@@ -105,6 +106,10 @@ void sim_timing(const sim *s, double *tyre_s, double *ode_s, long *steps);
 /* How the run started (sim_start.c): the steps of the solve for the rest
  * pose and the fastest body then (0, 0: not solved, --drop or no ground). */
 void sim_start_info(const sim *s, long *steps, double *fastest);
+/* The soil over the track (--soil), or NULL; and what it knows of wheel i's
+ * tyre (SKOG_EKEY before it touched the soil). */
+const skog_soil *sim_soil(const sim *s);
+int sim_soil_info(const sim *s, int i, skog_soil_tyre_info *info);
 const char *sim_contact_name(int contact);
 const char *sim_plugin_name(const sim *s); /* "" without the plug-in */
 

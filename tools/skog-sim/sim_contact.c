@@ -37,6 +37,19 @@ int sim_contact_setup(sim *s, skog_error *err) {
                                s->tyre[i], &s->plugin.index[i], err);
     if (rc) return rc;
   }
+  if (s->soil) {
+    const skog_ode_plugin *api = s->plugin.api;
+    if (api->struct_size < offsetof(skog_ode_plugin, soil_info) + sizeof api->soil_info ||
+        !api->set_soil || !api->soil_info) {
+      if (err) {
+        err->code = SKOG_EUNSUPPORTED;
+        snprintf(err->message, sizeof err->message, "--soil: the plug-in has no set_soil");
+      }
+      return SKOG_EUNSUPPORTED;
+    }
+    rc = api->set_soil(s->plugin.inst, s->soil, err);
+    if (rc) return rc;
+  }
   if (s->cfg.threads > 1) {
     /* an entry appended to the plug-in's table: an older plug-in lacks it */
     const skog_ode_plugin *api = s->plugin.api;

@@ -29,6 +29,8 @@ struct sim {
   mc_assembly asm_;
   steer_profile steer;
   skog_terrain *terrain;
+  skog_soil_params *soil_params; /* --soil */
+  skog_soil *soil;
   skog_grid_desc grid;         /* of the terrain */
   skog_tyre_params *tyre[MC_MAX_WHEELS];
   double tyre_radius[MC_MAX_WHEELS], tyre_width[MC_MAX_WHEELS];
