@@ -193,7 +193,7 @@ static double residuals(const sk_ring_problem *pb, const double *d, const unsign
  * the residuals' Newton right side (n) and the Jacobian's diagonal (n) at
  * the final d, for the polishing step. */
 static int newton(const sk_ring_problem *pb, double *d, const unsigned char *pinned,
-                  double *work, int budget, double tol) {
+                  double *work, int budget, double tol, double *worst_out) {
   const int n = pb->n;
   double *rhs = work, *diag = work + n, *trial = work + 2 * n, *scratch = work + 3 * n;
   double *rhs_t = work + 6 * n, *diag_t = work + 7 * n;
@@ -223,6 +223,7 @@ static int newton(const sk_ring_problem *pb, double *d, const unsigned char *pin
     memcpy(diag, diag_t, (size_t)n * sizeof *diag);
     worst = worst_t;
   }
+  *worst_out = worst;
   return steps;
 }
 
@@ -258,8 +259,9 @@ int sk_ring_solve(const sk_ring_problem *pb, double *d, double *p, unsigned char
    * (a pinned one sits exactly on it), so that contact begins exactly where
    * the ground is. */
   int passes = 0;
+  double worst = 0;
   for (; passes < pb->max_passes; passes++) {
-    int used = newton(pb, d, pinned, nwork, pb->max_newton, tol);
+    int used = newton(pb, d, pinned, nwork, pb->max_newton, tol, &worst);
     if (st) st->newton_steps += used < 0 ? pb->max_newton : used;
     if (used < 0) return SKOG_ENOCONV;
     int changed = 0;
@@ -279,9 +281,13 @@ int sk_ring_solve(const sk_ring_problem *pb, double *d, double *p, unsigned char
    * step more, which quadratic convergence takes to rounding, so that the
    * answer does not depend on the warm start (a host's integrator
    * differentiates the force by the hub's state). */
-  double *rhs = nwork, *diag = nwork + n;
-  ring_linear_solve(n, pb->k, diag, pinned, rhs, nwork + 3 * n);
-  for (int i = 0; i < n; i++) d[i] += rhs[i];
+  /* Already a millionth of the tolerance (a warm start that was polished
+   * the step before, on ground that has not changed): that is rounding. */
+  if (worst > 1e-6 * tol) {
+    double *rhs = nwork, *diag = nwork + n;
+    ring_linear_solve(n, pb->k, diag, pinned, rhs, nwork + 3 * n);
+    for (int i = 0; i < n; i++) d[i] += rhs[i];
+  }
   for (int i = 0; i < n; i++) {
     double total = 0;
     if (pinned[i]) {
