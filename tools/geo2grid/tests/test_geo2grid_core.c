@@ -182,8 +182,9 @@ static uint32_t (*canonical(const g2g_mesh *m))[3] {
  * over all the points: uniform random points with the box's edges walked
  * (as a crew does; sf_random's points), points denser in patches, as
  * surveys of stones are, and uniform random points with no points on the
- * edges, whose hull has metres-long slivers; there the tiles may not fit
- * and one run is made instead, but the result must be the same. */
+ * edges, whose hull has metres-long slivers (kept by the tiles nearest to
+ * them and the hull band's run): in every case the tiles must fit
+ * together (no fallback to one run) and give the same triangles. */
 static void test_tiled_delaunay_is_global(void **state) {
   (void)state;
   for (int kind = 0; kind < 3; kind++) {
