@@ -124,12 +124,23 @@ grep -q '^skog-sweep: 1 runs: 0 complete (skipped), 1 to run' "$tmp/out" || fail
 expect 1 "$sw" run "$tmp/f.sweep" --only 0000000
 grep -q "0000000: no run of the sweep has this id" "$tmp/err" || fail "--only with a wrong id"
 
-# the soil key: refused with file and line when this skog-sim has no --soil
-if ! "$b/bin/skog-sim" --help | grep -q -- '--soil'; then
-  cp "$s" "$tmp/soil.sweep"
-  : >"$tmp/x.soil"
-  sed -i 's/^dt = 0.002$/dt = 0.002\nsoil = x.soil/' "$tmp/soil.sweep"
+# the soil key: passed to skog-sim --soil, its figures in the table; or,
+# with a skog-sim that has no --soil, refused naming the sweep's line
+cp "$s" "$tmp/soil.sweep"
+sed -i 's/^name = small$/name = soil/; s/^payload = .*/payload = 0/' "$tmp/soil.sweep"
+printf 'soil = %s %s\n' "$top/soils/dry_sand_lll.soil" "$top/soils/clayey_soil_thailand_38.soil" >>"$tmp/soil.sweep"
+if "$b/bin/skog-sim" --help | grep -q -- '--soil'; then
+  expect 0 "$sw" run "$tmp/soil.sweep"
+  grep -q 'ran 4: 4 of 4 runs complete' "$tmp/out" || fail "soil sweep: $(cat "$tmp/out")"
+  expect 0 "$sw" collect "$tmp/soil.sweep" --no-timing -o "$tmp/soil.tsv"
+  awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; if (!c["rut_depth_max_m"] || !c["fl1_rut_mean_m"] || !c["soil"]) exit 1; next }
+    !($(c["rut_depth_max_m"]) > 0 && $(c["fl1_rut_mean_m"]) > 0 && $(c["soil"]) ~ /\.soil$/) { exit 1 }' "$tmp/soil.tsv" ||
+    { head -n 2 "$tmp/soil.tsv"; fail "no soil, or no rut depth, in the soil sweep's table"; }
+  for f in "$tmp"/soil.results/runs/*/summary.txt; do
+    grep -q '^soil  *.*\.soil$' "$f" || fail "$f: the run was not on soil"
+  done
+else
   expect 1 "$sw" run "$tmp/soil.sweep"
-  grep -q "soil.sweep:11: soil: .*skog-sim has no --soil option" "$tmp/err" || fail "soil: $(cat "$tmp/err")"
+  grep -q "soil.sweep:[0-9]*: soil: .*skog-sim has no --soil option" "$tmp/err" || fail "soil: $(cat "$tmp/err")"
 fi
 echo "engines: ok"

@@ -50,6 +50,8 @@ def parse(text):
         if len(toks) >= 2 and NAME.match(toks[0]) and not any(is_number(t) for t in toks):
             header = toks  # a table's header: names only
             continue
+        if len(toks) > 2 and NAME.match(toks[0]) and is_number(toks[1]) and toks[2].startswith("("):
+            toks = toks[:2]  # 'key number (what it is)': the number
         if len(toks) == 2 and NAME.match(toks[0]):
             key, val = toks
             if in_timing:
