@@ -180,7 +180,7 @@ $(BUILD)/fuzz/lib/%.o: lib/src/%.c $(LIB_HDR)
 # it as a test.
 # -MMD: a target that #includes a tool's sources is rebuilt when they change.
 $(BUILD)/fuzz/%: tests/fuzz/%.c $(FUZZ_LIB_OBJ) scripts/fuzz-run.sh
-	$(CLANG) -std=c11 $(CPPFLAGS) -Ilib/src $(FUZZ_FLAGS) -fsanitize=fuzzer -MMD -MP -MF $@.d $< \
+	$(CLANG) -std=c11 $(CPPFLAGS) -Ilib/src -Itools/common $(FUZZ_FLAGS) -fsanitize=fuzzer -MMD -MP -MF $@.d $< \
 	  $(FUZZ_LIB_OBJ) -o $@ $(LIB_LIBS)
 	printf 'exec sh %s %s\n' $(abspath scripts/fuzz-run.sh) $(abspath $@) > $@.sh
 
