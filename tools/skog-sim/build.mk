@@ -65,10 +65,13 @@ FORWARDER_TRACK := $(FORWARDER_DEMO_DIR)/stony-track.grid
 endif
 FORWARDER_PAYLOAD ?= 12000
 FORWARDER_SPEED   ?= 1.0
+# the tyres on as many threads as the machine has cores (the results are
+# bit-identical to one thread; only the wall time changes)
+FORWARDER_THREADS ?= $(shell nproc 2>/dev/null || echo 1)
 # --follow-line: a driver keeps the machine on the track's line, as the
 # report's drivers did; held straight, it drifts off the 4.5 m wide track
 FORWARDER_RUN = $(SKOG_SIM) --machine machines/valmet840.machine --track $(FORWARDER_TRACK) \
-                --speed $(FORWARDER_SPEED) --follow-line --quiet
+                --speed $(FORWARDER_SPEED) --follow-line --threads $(FORWARDER_THREADS) --quiet
 
 $(FORWARDER_DEMO_DIR)/stony-track.grid: $(SKOG_TRACK)
 	@mkdir -p $(@D)
