@@ -22,6 +22,7 @@ SKOG_FMU_RESOURCES := tyres/forestry_600_55_26.5_100kPa.tir tyres/forestry_600_5
                       tyres/forestry_600_55_26.5_300kPa.tir
 
 BINS += $(SKOG_FMU)
+INSTALL_DATA += fmu:$(SKOG_FMU)
 PYTHON_TESTS += plugins/fmu/tests
 
 $(SKOG_FMU_BUILD)/%.o: plugins/fmu/%.c plugins/fmu/fmu_instance.h $(LIB_HDR) | $(PYENV_STAMP)

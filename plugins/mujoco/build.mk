@@ -69,3 +69,16 @@ $(SKOG_MJSIM): $(SKOG_MJSIM_OBJ) $(SKOG_MJSIM_MC) $(BUILD)/lib/libskog.so
 	@mkdir -p $(@D)
 	$(CC) $(LDFLAGS_ALL) -o $@ $(SKOG_MJSIM_OBJ) $(SKOG_MJSIM_MC) -L$(BUILD)/lib -lskog $(MUJOCO_LIBS) -lm \
 	  -Wl,-rpath,'$$ORIGIN/../lib'
+
+# make install (the rules of the top-level Makefile): the plug-in in a
+# folder of its own, $(LIBDIR)/mujoco_plugin, for mj_loadAllPluginLibraries
+# (its rpath $ORIGIN/.. finds the installed libskog), and its header.
+# skog-mjsim is not installed: it finds libmujoco in the build's venv.
+INSTALL_HEADERS += plugins/mujoco/skog_mujoco.h
+INSTALL_TARGETS += install-mujoco-plugin
+UNINSTALL_FILES += $(LIBDIR)/mujoco_plugin
+
+.PHONY: install-mujoco-plugin
+install-mujoco-plugin: $(SKOG_MUJOCO_SO)
+	install -d $(DESTDIR)$(LIBDIR)/mujoco_plugin
+	install -m 755 $(SKOG_MUJOCO_SO) $(DESTDIR)$(LIBDIR)/mujoco_plugin/
