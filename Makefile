@@ -204,7 +204,7 @@ demo: deps
 
 # The main job: the forwarder over track 5 (tools/skog-sim/build.mk).
 .PHONY: run-demo
-run-demo: run-forwarder-demo
+run-demo: run-forwarder-demo run-soil-demo
 
 bench: all
 	@for b in $(BENCH_PROGS); do echo "== $$(basename $$b)"; $$b || exit 1; done

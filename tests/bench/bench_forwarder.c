@@ -38,7 +38,12 @@ static double now(void) {
 
 typedef struct {
   double rtf, us_tyre, us_ode, us_total;
+  skog_soil_stats soil; /* with a soil: its state at the end */
 } figures;
+
+/* The laden runs of issue 12: hard ground and soft ground in one call. */
+static double bench_payload = 0;
+static const char *bench_soil = NULL;
 
 static int run(const char *track, int contact, int solver, int threads, double seconds, int repeats,
                figures *best) {
@@ -54,6 +59,8 @@ static int run(const char *track, int contact, int solver, int threads, double s
     c.threads = threads;
     c.speed = 1.0;
     c.settle = 0.5;
+    c.payload = bench_payload;
+    c.soil_path = bench_soil;
     sim *s;
     skog_error err;
     if (sim_create(&c, &s, &err)) {
@@ -71,7 +78,10 @@ static int run(const char *track, int contact, int solver, int threads, double s
     double wall = now() - t0, ty, od;
     long steps;
     sim_timing(s, &ty, &od, &steps);
-    figures f = {seconds / wall, 1e6 * ty / (double)steps, 1e6 * od / (double)steps, 1e6 * wall / (double)steps};
+    figures f = {seconds / wall, 1e6 * ty / (double)steps, 1e6 * od / (double)steps,
+                 1e6 * wall / (double)steps, SKOG_SOIL_STATS_INIT};
+    if (sim_soil(s)) skog_soil_stats_get(sim_soil(s), &f.soil);
+
     if (f.rtf > best->rtf) *best = f;
     sim_destroy(s);
   }
@@ -120,6 +130,33 @@ int main(void) {
     show("no ground (ODE bare), dWorldStep", &f);
   if (!rc && !(rc = run(track, SIM_CONTACT_NONE, SIM_SOLVER_QUICK, 1, 3.0, 3, &f)))
     show("no ground (ODE bare), dWorldQuickStep", &f);
+  if (!rc && access(FORWARDER_PLUGIN, R_OK) == 0) {
+    /* Soft ground (issue 12): the laden machine on the assumed forest soil
+     * beside the same laden run on hard ground, in this call. */
+    figures hard, soft;
+    bench_payload = 12000;
+    if (!(rc = run(track, SIM_CONTACT_SKOG, SIM_SOLVER_STEP, 1, 3.0, 2, &hard)))
+      show("laden (12 t), hard ground", &hard);
+    bench_soil = FORWARDER_TOP "/soils/forest_till_assumed.soil";
+    if (!rc && !(rc = run(track, SIM_CONTACT_SKOG, SIM_SOLVER_STEP, 1, 3.0, 2, &soft))) {
+      show("laden (12 t), forest soil", &soft);
+      printf("  soft ground / hard ground: %.2fx the wall time per step (tyres %.2fx)\n",
+             soft.us_total / hard.us_total, soft.us_tyre / hard.us_tyre);
+      /* the soil's state against what one record per grid node would take */
+      skog_terrain *t = NULL;
+      skog_grid_desc g = SKOG_GRID_DESC_INIT;
+      size_t nodes = 0;
+      if (skog_terrain_load(track, &t, NULL) == SKOG_OK && skog_terrain_get_grid(t, &g) == SKOG_OK)
+        nodes = g.nx * g.ny;
+      skog_terrain_free(t);
+      printf("  soil state after 3 s: %zu nodes touched, %zu bytes (%.1f per node touched); one "
+             "16-byte record per grid node up front: %zu bytes (%.1fx the state)\n",
+             soft.soil.nodes_touched, soft.soil.state_bytes,
+             soft.soil.nodes_touched ? (double)soft.soil.state_bytes / (double)soft.soil.nodes_touched : 0,
+             16 * nodes, soft.soil.state_bytes ? 16.0 * (double)nodes / (double)soft.soil.state_bytes : 0);
+    }
+    bench_payload = 0, bench_soil = NULL;
+  }
   if (made[0]) unlink(made);
   return rc ? 1 : 0;
 }

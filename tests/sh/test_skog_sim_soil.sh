@@ -22,6 +22,7 @@ wait
 cmp "$tmp/a.grid" "$tmp/t.grid" || { echo "FAIL: 3 threads gave a different rutted surface"; exit 1; }
 echo "tyres on 3 threads: the same rutted surface ($(wc -c <"$tmp/a.grid") bytes)"
 [ -s "$tmp/a.png" ] || { echo "FAIL: no rut depth PNG"; exit 1; }
+[ "$(awk -F, 'NR > 1 && $4 > 0.001' "$tmp/a-profile.csv" | wc -l)" -gt 100 ] || { echo "FAIL: no rut profile"; exit 1; }
 awk '
   $1 == "soil" { on = 1; next }
   on && $1 == "wheel" { table = 1; next }
@@ -46,7 +47,7 @@ sed 's/^N        = 0.8 /N        = 7   /' "$top/soils/forest_till_assumed.soil" 
 if run --soil "$tmp/bad.soil" --rut "$tmp/b.grid" 2>"$tmp/err"; then echo "FAIL: a bad soil file ran"; exit 1; fi
 [ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q "bad.soil:[0-9]*: N: 7 is out of range" "$tmp/err" ||
   { echo "FAIL: bad soil message:"; cat "$tmp/err"; exit 1; }
-[ ! -e "$tmp/b.grid" ] && [ ! -e "$tmp/b.png" ] || { echo "FAIL: output left by a failed run"; exit 1; }
+[ ! -e "$tmp/b.grid" ] && [ ! -e "$tmp/b.png" ] && [ ! -e "$tmp/b-profile.csv" ] || { echo "FAIL: output left by a failed run"; exit 1; }
 if "$b/bin/skog-sim" --machine "$top/machines/valmet840.machine" --track "$tmp/flat.grid" \
   --rut "$tmp/c.grid" 2>"$tmp/err2"; then echo "FAIL: --rut without --soil ran"; exit 1; fi
 grep -q "rut needs --soil" "$tmp/err2" || { echo "FAIL: --rut message:"; cat "$tmp/err2"; exit 1; }

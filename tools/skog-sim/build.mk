@@ -102,3 +102,27 @@ $(BUILD)/bench/bench_forwarder: tests/bench/bench_forwarder.c $(SKOG_SIM_CORE_OB
 	  -DFORWARDER_BENCH_TRACK='"$(abspath $(BUILD))/tracks/track5.grid"' \
 	  -DFORWARDER_SKOG_TRACK='"$(abspath $(SKOG_TRACK))"' \
 	  $< $(SKOG_SIM_CORE_OBJ) -o $@ $(LDFLAGS_ALL) $(SKOG_SIM_LIBS) -Wl,-rpath,'$(abspath $(BUILD))/lib'
+
+# --- soft ground (issue 12): the laden forwarder at 100 and 300 kPa on the
+# same soft ground (the assumed forest soil over track 5), and the rut
+# along the track under the last wheel of each side for both ------------------
+SOIL_DEMO_SOIL := soils/forest_till_assumed.soil
+SOIL_DEMO_300  := --tyre-set INFLATION_PRESSURE=300000 --tyre-set K1=39700 --tyre-set K2=294000 \
+                  --tyre-set K_INTERRADIAL=29800 --tyre-set C_RADIAL=240
+SOIL_DEMO_RUN   = $(FORWARDER_RUN) --payload $(FORWARDER_PAYLOAD) --distance 15 --soil $(SOIL_DEMO_SOIL)
+.PHONY: run-soil-demo
+run-soil-demo: $(SKOG_SIM) $(SKOG_SIM_PLUGIN) $(FORWARDER_TRACK)
+	@echo "== soft ground: Valmet 840 with $(FORWARDER_PAYLOAD) kg on $(SOIL_DEMO_SOIL) over $(FORWARDER_TRACK), 100 and 300 kPa"
+	@mkdir -p $(FORWARDER_DEMO_DIR)
+	$(SOIL_DEMO_RUN) --summary $(FORWARDER_DEMO_DIR)/soil-100kPa.txt --rut $(FORWARDER_DEMO_DIR)/soil-100kPa.grid & \
+	$(SOIL_DEMO_RUN) $(SOIL_DEMO_300) --summary $(FORWARDER_DEMO_DIR)/soil-300kPa.txt \
+	  --rut $(FORWARDER_DEMO_DIR)/soil-300kPa.grid & wait
+	@for p in 100 300; do echo "-- $$p kPa"; sed -n '/^soil /,/^soil_nodes/p' $(FORWARDER_DEMO_DIR)/soil-$${p}kPa.txt; done
+	@cd $(FORWARDER_DEMO_DIR) && gnuplot -e "set terminal pngcairo size 1000,450; set output 'soil-rut-along-track.png'; \
+	  set datafile separator ','; set xlabel 'x along the track (m)'; set ylabel 'rut depth (m)'; \
+	  set title 'Rut under the last wheel of each side, $(FORWARDER_PAYLOAD) kg on $(notdir $(SOIL_DEMO_SOIL))'; \
+	  plot 'soil-100kPa-profile.csv' using (strcol(1) eq 'rl2' ? \$$2 : 1/0):4 with lines title '100 kPa, left', \
+	       'soil-100kPa-profile.csv' using (strcol(1) eq 'rr2' ? \$$2 : 1/0):4 with lines title '100 kPa, right', \
+	       'soil-300kPa-profile.csv' using (strcol(1) eq 'rl2' ? \$$2 : 1/0):4 with lines title '300 kPa, left', \
+	       'soil-300kPa-profile.csv' using (strcol(1) eq 'rr2' ? \$$2 : 1/0):4 with lines title '300 kPa, right'"
+	@echo "soft ground: $(FORWARDER_DEMO_DIR)/soil-*kPa.txt, soil-*kPa.png (rut depth), soil-rut-along-track.png"

@@ -54,8 +54,8 @@ static const char usage[] =
     "  --tyre-set KEY=V   override a tyre property on every wheel (repeatable)\n"
     "  --mu MU            friction of --contact ode (default: the grid's)\n"
     "  --soil FILE        soft ground: a soil file (soils/*.soil) over the track (docs/soil.md)\n"
-    "  --rut OUT.grid     with --soil: the rutted surface as a grid file, and OUT.png of the\n"
-    "                     rut depth\n"
+    "  --rut OUT.grid     with --soil: the rutted surface as a grid file, OUT.png of the\n"
+    "                     rut depth and OUT-profile.csv, the rut under each wheel's track\n"
     "  --quiet            do not print the summary\n"
     "  --help             this text\n";
 
@@ -244,6 +244,12 @@ int main(int argc, char **argv) {
     int ext = n > 5 && strcmp(rut + n - 5, ".grid") == 0;
     snprintf(png, sizeof png, "%.*s.png", (int)(ext ? n - 5 : n), rut);
     if (run_rut_png(s, &r, png, &err)) die(1, "%s", err.message);
+    char csv[4200];
+    snprintf(csv, sizeof csv, "%.*s-profile.csv", (int)(ext ? n - 5 : n), rut);
+    outfile o;
+    if (outfile_open(&o, csv)) die(1, "%s", outset_error());
+    run_rut_profile(o.f, s, &r);
+    if (outfile_close(&o)) die(1, "%s: cannot write: %s", csv, strerror(errno));
   }
   /* every output is complete: only now is any of them put in place */
   if (outset_publish()) die(1, "%s", outset_error());

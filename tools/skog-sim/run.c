@@ -272,3 +272,14 @@ void run_rut_under(const sim *s, const run_result *r, int wheel, double *mean, d
   *mean = n ? sum / (double)n : 0;
   *max = top;
 }
+
+void run_rut_profile(FILE *f, const sim *s, const run_result *r) {
+  const mc_machine *m = sim_machine(s);
+  fprintf(f, "wheel,x_m,y_m,rut_m\n");
+  for (int i = 0; i < m->nwheels; i++)
+    for (size_t k = 0; k < r->ntrack[i]; k++) {
+      double x = r->track[i][2 * k], y = r->track[i][2 * k + 1], p = 0;
+      skog_soil_sinkage(sim_soil(s), x, y, &p, NULL);
+      fprintf(f, "%s,%.4f,%.4f,%.6f\n", m->wheels[i].name, x, y, p);
+    }
+}

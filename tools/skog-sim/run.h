@@ -67,6 +67,9 @@ void run_write_summary(FILE *f, const sim *s, const sim_config *cfg, const run_r
  * the bogie angles against distance (the report's Fig. 52-55). */
 /* --soil: the rut depth under each wheel's track (mean, max, m). */
 void run_rut_under(const sim *s, const run_result *r, int wheel, double *mean, double *max);
+/* --rut: the rut depth under every wheel's track point, CSV
+ * "wheel,x_m,y_m,rut_m". */
+void run_rut_profile(FILE *f, const sim *s, const run_result *r);
 /* --rut: PNG of the rut depth over the tracks' area (gnuplot). */
 int run_rut_png(const sim *s, const run_result *r, const char *png, skog_error *err);
 
