@@ -25,30 +25,31 @@ static inline skog_terrain *strip(void) {
   return grid_of(flat_height, NULL, STRIP_NX, STRIP_NY, STRIP_X0, STRIP_Y0, STRIP_H, 0.8);
 }
 
-static inline skog_soil_params *soil_file(const char *name) {
-  char path[512];
+/* A file of the repository: SKOG_SOURCE_DIR, or where this file was compiled from. */
+static inline const char *source_path(const char *rel, char *buf, size_t cap) {
   const char *env = getenv("SKOG_SOURCE_DIR"), *me = __FILE__, *tail = strstr(me, "tests/unit/");
   if (env)
-    snprintf(path, sizeof path, "%s/soils/%s", env, name);
+    snprintf(buf, cap, "%s/%s", env, rel);
   else
-    snprintf(path, sizeof path, "%.*ssoils/%s", tail ? (int)(tail - me) : 0, me, name);
+    snprintf(buf, cap, "%.*s%s", tail ? (int)(tail - me) : 0, me, rel);
+  return buf;
+}
+
+static inline skog_soil_params *soil_file(const char *name) {
+  char rel[256], path[512];
+  snprintf(rel, sizeof rel, "soils/%s", name);
   skog_soil_params *p = NULL;
   skog_error err;
-  assert_skog_ok(skog_soil_params_load(path, &p, &err), &err);
+  assert_skog_ok(skog_soil_params_load(source_path(rel, path, sizeof path), &p, &err), &err);
   return p;
 }
 
 static inline skog_tyre *tyre_file(const char *rel) {
   char path[512];
-  const char *env = getenv("SKOG_SOURCE_DIR"), *me = __FILE__, *tail = strstr(me, "tests/unit/");
-  if (env)
-    snprintf(path, sizeof path, "%s/%s", env, rel);
-  else
-    snprintf(path, sizeof path, "%.*s%s", tail ? (int)(tail - me) : 0, me, rel);
   skog_tyre_params *p = NULL;
   skog_tyre *t = NULL;
   skog_error err;
-  assert_skog_ok(skog_tyre_params_load(path, &p, &err), &err);
+  assert_skog_ok(skog_tyre_params_load(source_path(rel, path, sizeof path), &p, &err), &err);
   assert_skog_ok(skog_tyre_create(p, &t, &err), &err);
   skog_tyre_params_free(p);
   return t;

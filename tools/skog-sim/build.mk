@@ -118,7 +118,7 @@ run-soil-demo: $(SKOG_SIM) $(SKOG_SIM_PLUGIN) $(FORWARDER_TRACK)
 	$(SOIL_DEMO_RUN) $(SOIL_DEMO_300) --summary $(FORWARDER_DEMO_DIR)/soil-300kPa.txt \
 	  --rut $(FORWARDER_DEMO_DIR)/soil-300kPa.grid & wait
 	@for p in 100 300; do echo "-- $$p kPa"; sed -n '/^soil /,/^soil_nodes/p' $(FORWARDER_DEMO_DIR)/soil-$${p}kPa.txt; done
-	@cd $(FORWARDER_DEMO_DIR) && gnuplot -e "set terminal pngcairo size 1000,450; set output 'soil-rut-along-track.png'; \
+	@cd $(FORWARDER_DEMO_DIR) && gnuplot -e "set terminal pngcairo size 1000,450 noenhanced; set output 'soil-rut-along-track.png'; \
 	  set datafile separator ','; set xlabel 'x along the track (m)'; set ylabel 'rut depth (m)'; \
 	  set title 'Rut under the last wheel of each side, $(FORWARDER_PAYLOAD) kg on $(notdir $(SOIL_DEMO_SOIL))'; \
 	  plot 'soil-100kPa-profile.csv' using (strcol(1) eq 'rl2' ? \$$2 : 1/0):4 with lines title '100 kPa, left', \
