@@ -194,7 +194,9 @@ fuzz-smoke: $(FUZZ_PROGS)
 	  sh scripts/run-tests.sh fuzz $(RESULTS) $(addsuffix .sh,$(FUZZ_PROGS)) || true
 
 fuzz: $(FUZZ_PROGS)
-	@for f in $(FUZZ_PROGS); do FUZZ_SECONDS=$(FUZZ_SECONDS) sh $$f.sh || exit 1; done
+	@for f in $(FUZZ_PROGS); do echo "== $$(basename $$f), $(FUZZ_SECONDS) s"; \
+	  FUZZ_SECONDS=$(FUZZ_SECONDS) sh $$f.sh >$$f.fuzz.log 2>&1 || { tail -n 40 $$f.fuzz.log; exit 1; }; done
+	@sh scripts/fuzz-summary.sh $(FUZZ_PROGS)
 
 # --- demo and bench ----------------------------------------------------------
 

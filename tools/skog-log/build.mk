@@ -5,7 +5,7 @@
 #   $(SL_CORE_OBJ)   everything but main.c: the bounded log reader, the
 #                    type registry and decoder, the commands
 #   tests/unit/test_skog_log*.c       linked with the core and the types
-#   tests/fuzz/fuzz_skog_log.c        the core and the types, compiled by clang
+#   tests/fuzz/fuzz_skog_log_*.c      the core and the types, compiled by clang
 
 ifndef SKOG_LOG_MK
 SKOG_LOG_MK := 1
@@ -37,11 +37,11 @@ $(BUILD)/tests/test_skog_log%: tests/unit/test_skog_log%.c tests/unit/test_util.
 	$(CC) $(CPPFLAGS) -I$(SL_DIR) $(LCMTYPES_INC) $(CFLAGS_ALL) $< -o $@ $(LDFLAGS_ALL) \
 	  $(SL_CORE_OBJ) $(LCMTYPES_A) $(LCM_LIBS) -lcmocka -lm
 
-# The fuzz target: the reader, the decoder and every command but the
-# gnuplot call, over arbitrary bytes. This rule wins over the generic one,
-# which links libskog alone.
-$(BUILD)/fuzz/fuzz_skog_log: tests/fuzz/fuzz_skog_log.c $(SL_CORE_SRC) $(SL_HDR) $(LCMTYPES_STAMP) \
-                             scripts/fuzz-run.sh
+# The fuzz targets (tests/fuzz/fuzz_skog_log.h: info, stats, plot, csv, decode): the
+# core and the types compiled by clang. This rule wins over the generic
+# one, which links libskog alone.
+$(BUILD)/fuzz/fuzz_skog_log_%: tests/fuzz/fuzz_skog_log_%.c tests/fuzz/fuzz_skog_log.h $(SL_CORE_SRC) $(SL_HDR) \
+                               $(LCMTYPES_STAMP) scripts/fuzz-run.sh
 	@mkdir -p $(@D)
 	$(CLANG) -std=c11 $(CPPFLAGS) -I$(SL_DIR) $(LCMTYPES_INC) $(FUZZ_FLAGS) -Wno-cast-function-type \
 	  -fsanitize=fuzzer $< $(SL_CORE_SRC) $(LCMTYPES_GEN_C) -o $@ $(LCM_LIBS) -lm

@@ -1,6 +1,6 @@
 /* skog-log's commands over a log in memory (docs/skog-log.md), and what
- * they share: the table of channels and the number formats. main.c maps
- * the file and calls one; tests/fuzz/fuzz_skog_log.c calls them all on
+ * they share: the table of channels and the number formats. main.c reads
+ * the file and calls one; tests/fuzz/fuzz_skog_log_*.c call them on
  * arbitrary bytes. */
 #ifndef SKOG_LOG_SL_CMD_H
 #define SKOG_LOG_SL_CMD_H
