@@ -119,4 +119,7 @@ for cmd in static area; do
   grep -q "deflection 0.7 m is more than the tyre can take" "$tmp/err" || fail "$cmd 0.7 m: $(cat "$tmp/err")"
   [ ! -e "$tmp/deep.csv" ] || fail "$cmd wrote a table with a bottomed row"
 done
+# a load whose dead-weight mass is out of range blames --load, not --mass
+expect 2 "$rig" dynamic --tyre "$tyre" --load 1e6
+grep -q "^skog-rig: --load: 1e+06 N makes a dead-weight mass" "$tmp/err" || fail "--load 1e6: $(cat "$tmp/err")"
 echo "test_skog_rig_cli: ok"

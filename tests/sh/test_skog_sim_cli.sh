@@ -87,4 +87,9 @@ done
 expect 0 "$sim" --machine "$m" --track "$tmp/flat.grid" --time 0.2 --settle 1 --summary "$tmp/settle.txt" --quiet
 grep -q '^drive  *none: the run ended at 0.200 s, before --settle 1.000 s' "$tmp/settle.txt" ||
   fail "a run shorter than --settle does not say so: $(cat "$tmp/settle.txt")"
+# unclear messages of the first build: a tiny heading is a number; a huge
+# start is named in a few digits, not 300
+expect 0 "$sim" --machine "$m" --track "$tmp/flat.grid" --time 0.01 --heading 1e-320 --quiet
+expect 1 "$sim" --machine "$m" --track "$tmp/flat.grid" --time 0.01 --start 1e308,1
+grep -q "at x 1e+308 y" "$tmp/err" && [ "$(wc -c <"$tmp/err")" -lt 200 ] || fail "huge --start: $(cat "$tmp/err")"
 echo "ok: skog-sim command line"

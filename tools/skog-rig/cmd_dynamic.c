@@ -147,12 +147,18 @@ int rig_cmd_dynamic(int argc, char **argv) {
     if (!(v = rig_option_value(argc, argv, &i)) || rig_parse_double(a, v, nums[k].slot))
       return RIG_EXIT_USAGE;
   }
-  if (cfg.mass == -1) cfg.mass = cfg.load / cfg.gravity; /* a dead-weight rig */
+  int mass_given = cfg.mass != -1;
+  if (!mass_given) cfg.mass = cfg.load / cfg.gravity; /* a dead-weight rig */
   for (size_t k = 0; k < nnums; k++) {
     double x = *nums[k].slot;
     if (nums[k].lo_open ? x > nums[k].lo && x <= nums[k].hi : x >= nums[k].lo && x <= nums[k].hi)
       continue;
     const char *sp = *nums[k].unit ? " " : "";
+    /* a mass derived from --load is --load's fault, not an option never given */
+    if (nums[k].slot == &cfg.mass && !mass_given)
+      return rig_error(RIG_EXIT_USAGE,
+                       "--load: %g N makes a dead-weight mass of %g kg, above %g kg: give --mass", cfg.load,
+                       x, nums[k].hi);
     return rig_error(RIG_EXIT_USAGE, "%s: %g%s%s is out of range: must be in %c%g, %g]%s%s",
                      nums[k].name, x, sp, nums[k].unit, nums[k].lo_open ? '(' : '[', nums[k].lo,
                      nums[k].hi, sp, nums[k].unit);

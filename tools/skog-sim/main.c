@@ -89,8 +89,9 @@ static double number(const char *opt, const char *v) {
   char *end;
   errno = 0;
   double x = strtod(v, &end);
-  if (end == v || *end != '\0' || errno == ERANGE || !isfinite(x))
-    die(2, "%s: '%s' is not a number", opt, v);
+  if (end == v || *end != '\0') die(2, "%s: '%s' is not a number", opt, v);
+  /* an underflow (1e-320) is a number, as small as it looks; an overflow is not finite */
+  if (!isfinite(x) || (errno == ERANGE && fabs(x) > 1)) die(2, "%s: '%.40s' is not a finite number", opt, v);
   return x;
 }
 

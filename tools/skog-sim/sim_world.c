@@ -152,7 +152,7 @@ static int start_pose(sim *s, double R[9], double t[3], skog_error *err) {
       if (err) {
         err->code = SKOG_ERANGE;
         snprintf(err->message, sizeof err->message,
-                 "%s: wheel %s at x %.2f y %.2f is off the track (x %.2f..%.2f, y %.2f..%.2f): "
+                 "%s: wheel %s at x %.6g y %.6g is off the track (x %.6g..%.6g, y %.6g..%.6g): "
                  "the machine does not fit there (--start, --heading)",
                  s->cfg.track_path, m->wheels[i].name, x, y, g->x0, xmax, g->y0, ymax);
       }
