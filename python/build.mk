@@ -39,3 +39,7 @@ python-tests: $(SKOG_PY_STAMP) bins
 	@echo "== Python tests (pytest)"
 	@SKOG_TOP=$(abspath .) SKOG_BUILD=$(abspath $(BUILD)) \
 	  sh python/run-pytest.sh $(PYENV_PY) $(RESULTS) $(PYTHON_TESTS) || true
+
+# The shell tests run the docs' Python examples (test_docs_hosts.sh), which
+# import the package: install it first.
+sh-tests: $(SKOG_PY_STAMP)
