@@ -3,11 +3,19 @@
  * every part is done. The tyres of a step are independent (each has its
  * own state; the terrain is read-only), and each tyre is stepped by the
  * same code whichever thread runs it, so the results are bit-identical
- * to one thread. */
+ * to one thread.
+ *
+ * A step's parts take tens of microseconds, about what waking a sleeping
+ * thread takes, so both sides spin for a while on the round and the
+ * pending count (atomics) before they sleep on the condition variables. */
 #include <pthread.h>
+#include <stdatomic.h>
 #include <stdlib.h>
 
 #include "ode_instance.h"
+
+/* Spins before sleeping: about a millisecond at a few ns a load. */
+#define SK_ODE_SPIN 200000L
 
 struct sk_ode_pool {
   pthread_mutex_t lock;
@@ -15,8 +23,8 @@ struct sk_ode_pool {
   pthread_t *threads;
   int parts;              /* threads + the caller */
   int started;            /* workers running */
-  unsigned long round;    /* bumped by each run */
-  int pending;            /* workers still busy this round */
+  atomic_ulong round;     /* bumped by each run */
+  atomic_int pending;     /* workers still busy this round */
   int stop;
   void (*work)(void *ctx, int part, int parts);
   void *ctx;
@@ -32,17 +40,22 @@ static void *worker(void *p) {
   free(p);
   sk_ode_pool *pool = arg.pool;
   unsigned long seen = 0;
-  pthread_mutex_lock(&pool->lock);
   for (;;) {
-    while (!pool->stop && pool->round == seen) pthread_cond_wait(&pool->go, &pool->lock);
-    if (pool->stop) break;
-    seen = pool->round;
-    pthread_mutex_unlock(&pool->lock);
-    pool->work(pool->ctx, arg.part, pool->parts);
+    for (long spin = 0; spin < SK_ODE_SPIN && atomic_load(&pool->round) == seen; spin++) {
+    }
     pthread_mutex_lock(&pool->lock);
-    if (--pool->pending == 0) pthread_cond_signal(&pool->done);
+    while (!pool->stop && atomic_load(&pool->round) == seen) pthread_cond_wait(&pool->go, &pool->lock);
+    int stop = pool->stop;
+    pthread_mutex_unlock(&pool->lock);
+    if (stop) break;
+    seen = atomic_load(&pool->round);
+    pool->work(pool->ctx, arg.part, pool->parts);
+    if (atomic_fetch_sub(&pool->pending, 1) == 1) {
+      pthread_mutex_lock(&pool->lock);
+      pthread_cond_signal(&pool->done);
+      pthread_mutex_unlock(&pool->lock);
+    }
   }
-  pthread_mutex_unlock(&pool->lock);
   return NULL;
 }
 
@@ -80,14 +93,16 @@ int sk_ode_pool_start(sk_ode_pool **out, int parts, void (*work)(void *, int, in
 }
 
 void sk_ode_pool_run(sk_ode_pool *pool) {
+  atomic_store(&pool->pending, pool->started);
   pthread_mutex_lock(&pool->lock);
-  pool->pending = pool->started;
-  pool->round++;
+  atomic_fetch_add(&pool->round, 1);
   pthread_cond_broadcast(&pool->go);
   pthread_mutex_unlock(&pool->lock);
   pool->work(pool->ctx, 0, pool->parts);
+  for (long spin = 0; spin < SK_ODE_SPIN && atomic_load(&pool->pending) > 0; spin++) {
+  }
   pthread_mutex_lock(&pool->lock);
-  while (pool->pending > 0) pthread_cond_wait(&pool->done, &pool->lock);
+  while (atomic_load(&pool->pending) > 0) pthread_cond_wait(&pool->done, &pool->lock);
   pthread_mutex_unlock(&pool->lock);
 }
 
