@@ -280,9 +280,9 @@ int sk_ring_solve(const sk_ring_problem *pb, double *d, double *p, unsigned char
   /* The set has settled and Newton's last residuals are those of d: one
    * step more, which quadratic convergence takes to rounding, so that the
    * answer does not depend on the warm start (a host's integrator
-   * differentiates the force by the hub's state). */
-  /* Already a millionth of the tolerance (a warm start that was polished
-   * the step before, on ground that has not changed): that is rounding. */
+   * differentiates the force by the hub's state). Not needed when the
+   * residual is already a millionth of the tolerance (a warm start
+   * polished the step before, on ground that has not changed). */
   if (worst > 1e-6 * tol) {
     double *rhs = nwork, *diag = nwork + n;
     ring_linear_solve(n, pb->k, diag, pinned, rhs, nwork + 3 * n);
