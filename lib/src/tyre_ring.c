@@ -30,9 +30,9 @@ double sk_soil_pressure(const sk_soil_law *s, double Z, double *dsigma) {
     *dsigma = s->k_u;
     return s->k_u * (Z - s->z_p);
   }
-  /* Virgin loading. At Z -> 0 with n < 1 the slope is unbounded; Newton
-   * then takes the slope of the chord from the origin, which the energy
-   * line search keeps safe. */
+  /* Virgin loading. At Z -> 0 with n < 1 Bekker's slope is unbounded and
+   * stalls Newton's method: the soil (soil_node.c) gives virgin ground a
+   * linear toe below 0.1 mm, as an unloading line from z_max = 0.1 mm. */
   double sigma = s->K * pow(Z, s->n);
   double slope = s->n * sigma / Z;
   *dsigma = isfinite(slope) ? slope : s->K;
