@@ -31,13 +31,24 @@ static g2g_named *slot_for(const g2g_named *slots, size_t cap, const char *s, si
   }
 }
 
+/* A name is the C string it is stored as: a NUL inside the n bytes (a
+ * damaged file can have one) ends it. Otherwise "A" and "A\0B" would be two
+ * entries that the rehash, which only has the stored strings, puts in one
+ * slot, losing one (fuzz_geo2grid_geodimeter found the leak). */
+static size_t key_length(const char *s, size_t n) {
+  const char *nul = memchr(s, '\0', n);
+  return nul ? (size_t)(nul - s) : n;
+}
+
 g2g_named *g2g_names_find(const g2g_names *t, const char *s, size_t n) {
   if (!t->cap) return NULL;
+  n = key_length(s, n);
   g2g_named *e = slot_for(t->slots, t->cap, s, n);
   return e->name ? e : NULL;
 }
 
 g2g_named *g2g_names_add(g2g_names *t, const char *s, size_t n) {
+  n = key_length(s, n);
   if (2 * (t->count + 1) > t->cap) { /* keep the load at most one half */
     size_t cap = t->cap ? 2 * t->cap : 64;
     g2g_named *slots = calloc(cap, sizeof *slots);
