@@ -305,7 +305,6 @@ static int step(skog_tyre *t, const skog_terrain *terrain, const sk_tyre_hook *h
   if (!wheel_finite(&w) || !(isfinite(dt) && dt > 0)) return SKOG_EINVAL;
   sk_wheel_frame f;
   if (!sk_wheel_frame_init(&f, &w)) return SKOG_EINVAL;
-  if (sk_tyre_bottomed(t, terrain, &f)) return SKOG_ERANGE;
 
   /* The states change only if the whole step succeeds. */
   double saved_s[SK_DISCS_MAX], saved_q[SK_DISCS_MAX];
@@ -313,7 +312,9 @@ static int step(skog_tyre *t, const skog_terrain *terrain, const sk_tyre_hook *h
   memcpy(saved_q, t->state_q, (size_t)t->nd * sizeof *saved_q);
 
   int flags = 0;
-  int rc = sk_tyre_search(t, terrain, &f, &flags);
+  /* Bottomed: a failed step like any other, so that nothing of the last
+   * step's contact is reported after it. */
+  int rc = sk_tyre_bottomed(t, terrain, &f) ? SKOG_ERANGE : sk_tyre_search(t, terrain, &f, &flags);
   if (rc == SKOG_OK && hook && hook->laws) rc = hook->laws(hook->user, t, &f);
   if (rc == SKOG_OK) {
     if (t->p.interradial_model >= 0.5)
