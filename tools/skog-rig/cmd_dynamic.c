@@ -98,6 +98,7 @@ static run_diff compare_runs(const rig_dyn_sample *a, size_t na, const rig_dyn_s
 }
 
 int rig_cmd_dynamic(int argc, char **argv) {
+  if (rig_has_soil(argc, argv)) return rig_cmd_dynamic_soil(argc, argv);
   rig_common c = {0};
   c.ground = (rig_ground){RIG_GROUND_CLEAT, RIG_GROUND_DEFAULT_HEIGHT, 0, 0.8};
   rig_dyn_config cfg = {0};

@@ -107,6 +107,7 @@ static int plot_static(FILE *g, const rig_common *c, rig_press *press, const sta
 }
 
 int rig_cmd_static(int argc, char **argv) {
+  if (rig_has_soil(argc, argv)) return rig_cmd_static_soil(argc, argv);
   rig_common c = {0};
   c.ground = (rig_ground){RIG_GROUND_FLAT, RIG_GROUND_DEFAULT_HEIGHT, 0, 0.8};
   rig_sweep sw = RIG_SWEEP_INIT;

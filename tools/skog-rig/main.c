@@ -18,6 +18,8 @@ static const char usage[] =
     "  dynamic  a wheel on a rig rolling at constant speed over an obstacle, by\n"
     "           CVODE; force histories\n"
     "  area     contact area against load: super-ellipse and element count\n"
+    "With --soil FILE.soil, static and dynamic test the tyre on soft ground: sinkage\n"
+    "against load, and drawbar pull and sinkage against slip (COMMAND --soil x --help).\n"
     "\n"
     "Each writes a CSV (a table of docs/formats/tables.md) and a PNG beside it.\n"
     "Exit status: 0 done, 1 a failure (one line on standard error), 2 a usage error.\n";
