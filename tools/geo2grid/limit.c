@@ -6,12 +6,16 @@
  *
  * The ordinates are linear in the vertex gradients: c = c0 + sum_v d_v,
  * c0 those of zero gradients and d_v vertex v's share. A triangle allows
- * a common factor s_T on the gradients of its vertices when, for every
- * ordinate, c0 + s_T (sum of the positive d_v) stays below the top and
- * c0 - s_T (sum of the negative ones) above the bottom; then any factors
+ * a factor s_T on the gradients of its vertices when, for every ordinate,
+ * c0 + s_T (sum of the positive d_v) stays below the top and
+ * c0 + s_T (sum of the negative ones) above the bottom; then any factors
  * s_v <= s_T keep it too (each share is scaled down on its own). Each
  * vertex takes the smallest factor of its triangles, which keeps the
- * surface C1 (a vertex has one gradient) and every triangle in its bound.
+ * surface C1 (a vertex has one gradient) and every triangle in its bound,
+ * in one pass over the triangles: a vertex's gradient depends only on the
+ * triangles around it and their vertices' gradients as fitted, not on the
+ * order of the triangles, so that a survey cut into tiles gets the same
+ * surface as one done whole (tiled.c).
  *
  * Even with zero gradients a very obtuse sliver can overshoot (the
  * ordinates next to an edge follow the centroid's foot on it, which lies
@@ -52,22 +56,34 @@ static int within(const g2g_patch *p, double lo, double hi, double tol) {
   return 1;
 }
 
-/* The largest factor in [0, 1] on the triangle's gradients as they are
- * that keeps it in bound (the ordinates move linearly from those of zero
- * gradients); -1 if zero gradients do not (a sliver). */
+/* The largest factor in [0, 1] that the triangle allows on each of its
+ * vertices' gradients (whatever the others' factors, up to it); -1 if
+ * zero gradients do not keep it in bound (a sliver). */
 static double triangle_factor(const double v[3][2], const double f[3], const double g[3][2],
                               double lo, double hi, double tol) {
   const double zero[3][2] = {{0, 0}, {0, 0}, {0, 0}};
-  g2g_patch base, full;
+  g2g_patch base, share[3];
   if (g2g_patch_init(&base, v, f, zero, 1) || !within(&base, lo, hi, tol)) return -1;
-  if (g2g_patch_init(&full, v, f, g, 1)) return -1;
+  for (int c = 0; c < 3; c++) {
+    double gc[3][2] = {{0, 0}, {0, 0}, {0, 0}};
+    gc[c][0] = g[c][0];
+    gc[c][1] = g[c][1];
+    if (g2g_patch_init(&share[c], v, f, gc, 1)) return -1;
+  }
   double s = 1;
   for (int o = 0; o < 19; o++) {
-    double step = full.c[o] - base.c[o];
-    if (step > 0 && base.c[o] + step > hi + tol) s = fmin(s, (hi + tol - base.c[o]) / step);
-    if (step < 0 && base.c[o] + step < lo - tol) s = fmin(s, (base.c[o] - lo + tol) / -step);
+    double up = 0, down = 0;
+    for (int c = 0; c < 3; c++) {
+      double d = share[c].c[o] - base.c[o];
+      if (d > 0) up += d;
+      else down += d;
+    }
+    /* Aimed at half the rounding room, so that the factor's own rounding
+     * does not take the patch out again. */
+    if (base.c[o] + up > hi + tol) s = fmin(s, (hi + 0.5 * tol - base.c[o]) / up);
+    if (base.c[o] + down < lo - tol) s = fmin(s, (base.c[o] - lo + 0.5 * tol) / -down);
   }
-  return s;
+  return fmax(s, 0);
 }
 
 /* Gradients of the vertices of triangle tri, and its bound. */
@@ -82,67 +98,32 @@ static void triangle_setup(const g2g_mesh *m, const g2g_topology *t, const doubl
   triangle_bound(f, overshoot, lo, hi, tol);
 }
 
-/* Passes over the triangles that may be out of bound before the rest are
- * made linear: each pass only shrinks gradients, and on surveys it ends in
- * two or three. */
-#define MAX_PASSES 64
-
 int g2g_limit_gradients(const g2g_mesh *m, g2g_topology *t, double overshoot, double *gx,
                         double *gy, g2g_limit_stats *st, g2g_diag *d) {
   memset(st, 0, sizeof *st);
   size_t nt = t->ntri;
   double *scale = malloc((m->npts ? m->npts : 1) * sizeof *scale);
   unsigned char *linear = calloc(nt ? nt : 1, 1);
-  uint32_t *work = malloc((nt ? nt : 1) * sizeof *work), *next = malloc((nt ? nt : 1) * sizeof *next);
-  uint32_t *queued = malloc((nt ? nt : 1) * sizeof *queued); /* the pass it is queued for */
-  if (!scale || !linear || !work || !next || !queued) {
+  if (!scale || !linear) {
     free(scale);
     free(linear);
-    free(work);
-    free(next);
-    free(queued);
     return g2g_fail(d, "out of memory while bounding the surface");
   }
   for (size_t k = 0; k < m->npts; k++) scale[k] = 1;
-  size_t nwork = nt;
+  /* Every factor from the gradients as fitted, then applied at once. */
   for (size_t i = 0; i < nt; i++) {
-    work[i] = (uint32_t)i;
-    queued[i] = 0;
-  }
-  /* Each triangle out of bound scales its three vertices' gradients by
-   * the factor that brings it in; their other triangles are checked again
-   * in the next pass (a share of theirs shrank, which may not help them). */
-  for (uint32_t pass = 1; nwork && pass <= MAX_PASSES; pass++) {
-    size_t nnext = 0;
-    for (size_t w = 0; w < nwork; w++) {
-      size_t i = work[w];
-      if (linear[i]) continue;
-      double v[3][2], f[3], g[3][2], lo, hi, tol;
-      triangle_setup(m, t, gx, gy, overshoot, i, v, f, g, &lo, &hi, &tol);
-      double s = triangle_factor(v, f, g, lo, hi, tol);
-      if (s < 0) {
-        linear[i] = 1; /* a sliver: its gradients do not matter to it */
-        continue;
-      }
-      if (s >= 1) continue;
-      for (int c = 0; c < 3; c++) {
-        uint32_t u = t->tri[i][c];
-        gx[u] *= s;
-        gy[u] *= s;
-        scale[u] *= s;
-        for (size_t q = t->vt_start[u]; q < t->vt_start[u + 1]; q++) {
-          uint32_t j = t->vt_list[q];
-          if (queued[j] != pass) {
-            queued[j] = pass;
-            next[nnext++] = j;
-          }
-        }
-      }
+    double v[3][2], f[3], g[3][2], lo, hi, tol;
+    triangle_setup(m, t, gx, gy, overshoot, i, v, f, g, &lo, &hi, &tol);
+    double s = triangle_factor(v, f, g, lo, hi, tol);
+    if (s < 0) {
+      linear[i] = 1; /* a sliver: its gradients do not matter to it */
+      continue;
     }
-    uint32_t *swap = work;
-    work = next;
-    next = swap;
-    nwork = nnext;
+    for (int c = 0; c < 3; c++) scale[t->tri[i][c]] = fmin(scale[t->tri[i][c]], s);
+  }
+  for (size_t k = 0; k < m->npts; k++) {
+    gx[k] *= scale[k];
+    gy[k] *= scale[k];
   }
   for (size_t k = 0; k < m->npts; k++) st->vertices += scale[k] < 1;
   /* Every cubic triangle checked with the gradients as they now are. */
@@ -163,9 +144,6 @@ int g2g_limit_gradients(const g2g_mesh *m, g2g_topology *t, double overshoot, do
     }
   }
   free(scale);
-  free(work);
-  free(next);
-  free(queued);
   free(t->linear);
   t->linear = linear;
   return 0;
