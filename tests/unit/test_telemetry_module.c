@@ -11,6 +11,7 @@
 
 #include "demo_machine.h"
 #include "skog_telemetry.h"
+#include "skog_soil_state_t.h"
 #include "skog_tyre_forces_t.h"
 #include "sl_cmd.h"
 #include "test_util.h"
@@ -292,6 +293,104 @@ static void test_rates(void **state) {
   }
 }
 
+/* The soil channel (skog.soil_state_t): due with the tyres whether or not
+ * they were published first, its values back through the walker and
+ * lcm-gen's decoder, an older caller's shorter skog_soil_tyre_info read
+ * with its own struct_size as the stride and no further, and bad input
+ * refused. */
+typedef struct { /* skog_soil_tyre_info without elements_on_soil */
+  size_t struct_size;
+  double sinkage, compaction_resistance, compaction_work, distance;
+} older_soil_info;
+
+static void check_soil(int k, const values *x, void *user) {
+  int n = *(int *)user, step = 10 * k;
+  /* utime step distance ntyres, 4 double and 1 int array of n, 3 scalars */
+  assert_int_equal(x->n, 4 + 5 * (uint64_t)n + 3);
+  assert_int_equal((int64_t)x->v[1], step);
+  assert_int_equal((int)x->v[3], n);
+  for (int i = 0; i < n; i++) {
+    assert_true(x->v[4 + i] == mark(step, i, 0));         /* sinkage */
+    assert_true(x->v[4 + n + i] == mark(step, i, 1));     /* compaction_resistance */
+    assert_true(x->v[4 + 2 * n + i] == mark(step, i, 2)); /* compaction_work */
+    assert_true(x->v[4 + 3 * n + i] == mark(step, i, 3)); /* rut_depth */
+    /* elements_on_soil: the older struct has none */
+    assert_int_equal((int)x->v[4 + 4 * n + i], k % 2 ? 0 : 7 + i);
+  }
+  assert_true(x->v[4 + 5 * n] == 0.25 && x->v[5 + 5 * n] == 1e4 + step);
+  assert_int_equal((int64_t)x->v[6 + 5 * n], 1234);
+}
+
+static void test_soil(void **state) {
+  (void)state;
+  skog_error err = {0, ""};
+  skog_telemetry_options opt = SKOG_TELEMETRY_OPTIONS_INIT;
+  opt.url = path("soil.lcm");
+  opt.tyre_rate = 100;
+  opt.max_tyres = 4;
+  skog_telemetry *tel = NULL;
+  assert_skog_ok(skog_telemetry_open(&opt, &tel, &err), &err);
+  int n = 3;
+  skog_soil_tyre_info info[3];
+  older_soil_info older[3];
+  double rut[3];
+  skog_tyre_output out[3];
+  for (int k = 0; k < 100; k++) {
+    assert_int_equal(skog_telemetry_begin_step(tel, k, (k + 1) * 0.001, 0), SKOG_OK);
+    for (int i = 0; i < n; i++) {
+      skog_soil_tyre_info in = SKOG_SOIL_TYRE_INFO_INIT;
+      in.sinkage = mark(k, i, 0), in.compaction_resistance = mark(k, i, 1);
+      in.compaction_work = mark(k, i, 2), in.elements_on_soil = 7 + i;
+      info[i] = in;
+      older[i] = (older_soil_info){sizeof older[i], in.sinkage, in.compaction_resistance,
+                                   in.compaction_work, 0};
+      rut[i] = mark(k, i, 3);
+    }
+    skog_telemetry_soil_state so = SKOG_TELEMETRY_SOIL_STATE_INIT;
+    /* every other message from the older struct */
+    so.ntyres = n, so.rut_depth = rut;
+    so.tyres = k % 20 ? (const skog_soil_tyre_info *)(const void *)older : info;
+    so.stats.rut_depth_max = 0.25, so.stats.compaction_work = 1e4 + k, so.stats.nodes_touched = 1234;
+    fill_outputs(out, n, k);
+    int due = skog_telemetry_due(tel, SKOG_TELEMETRY_SOIL);
+    assert_int_equal(due, k % 10 == 0);
+    if (k % 20 == 0) assert_true(skog_telemetry_tyres(tel, out, (size_t)n, &err) >= 0);
+    assert_int_equal(skog_telemetry_soil(tel, &so, &err), due);
+    assert_int_equal(skog_telemetry_soil(tel, &so, &err), 0); /* once a step */
+  }
+  assert_int_equal(skog_telemetry_count(tel, SKOG_TELEMETRY_SOIL), 10);
+  /* refused: more tyres than max_tyres, arrays missing, no struct_size */
+  assert_int_equal(skog_telemetry_begin_step(tel, 100, 0.2, 0), SKOG_OK);
+  skog_telemetry_soil_state bad = SKOG_TELEMETRY_SOIL_STATE_INIT;
+  bad.ntyres = 5, bad.tyres = info, bad.rut_depth = rut;
+  assert_int_equal(skog_telemetry_soil(tel, &bad, &err), SKOG_EINVAL);
+  bad.ntyres = 2, bad.rut_depth = NULL;
+  assert_int_equal(skog_telemetry_soil(tel, &bad, &err), SKOG_EINVAL);
+  bad.struct_size = 0;
+  assert_int_equal(skog_telemetry_soil(tel, &bad, &err), SKOG_EINVAL);
+  assert_int_equal(skog_telemetry_close(tel), SKOG_OK);
+
+  readback r;
+  open_log(&r, path("soil.lcm"));
+  assert_int_equal(each(&r, "SKOG_SOIL", check_soil, &n), 10);
+  assert_int_equal(each(&r, "SKOG_TYRES", NULL, NULL), 5);
+  sl_log log;
+  sl_log_init(&log, r.buf, r.len);
+  sl_record rec;
+  sl_issue is;
+  while (sl_log_next(&log, &rec, &is) == SL_RECORD)
+    if (rec.channel_len == 9 && memcmp(rec.channel, "SKOG_SOIL", 9) == 0) break;
+  skog_soil_state_t d;
+  memset(&d, 0, sizeof d);
+  assert_int_equal(skog_soil_state_t_decode(rec.data, 0, (int)rec.data_len, &d), (int)rec.data_len);
+  assert_int_equal(d.ntyres, 3);
+  assert_true(d.rut_depth[2] == mark(0, 2, 3) && d.sinkage[1] == mark(0, 1, 0));
+  assert_int_equal(d.elements_on_soil[2], 9);
+  assert_int_equal(d.nodes_touched, 1234);
+  skog_soil_state_t_decode_cleanup(&d);
+  close_log(&r);
+}
+
 static void test_struct_size(void **state) {
   (void)state;
   skog_error err = {0, ""};
@@ -474,6 +573,7 @@ int main(void) {
       cmocka_unit_test(test_log_roundtrip), cmocka_unit_test(test_rates),
       cmocka_unit_test(test_struct_size),   cmocka_unit_test(test_errors),
       cmocka_unit_test(test_prefix),        cmocka_unit_test(test_demo_machine),
+      cmocka_unit_test(test_soil),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }

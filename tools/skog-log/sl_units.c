@@ -26,6 +26,9 @@ static const sl_unit units[] = {
     /* skog.tyre_elements_t */
     {"theta", "rad"}, {"force", "N"}, {"pressure", "Pa"}, {"tip_x", "m"}, {"tip_y", "m"},
     {"tip_z", "m"},
+    /* skog.soil_state_t */
+    {"sinkage", "m"}, {"compaction_resistance", "N"}, {"compaction_work", "J"}, {"rut_depth", "m"},
+    {"elements_on_soil", "-"}, {"rut_depth_max", "m"}, {"work_total", "J"}, {"nodes_touched", "-"},
 };
 
 const char *sl_field_unit(const char *field) {

@@ -49,6 +49,8 @@ struct sim_publish {
   double bogie[MC_MAX_JOINTS], wheel_speed[MC_MAX_WHEELS];
   const char *names[MC_MAX_WHEELS];
   skog_tyre_output out[MC_MAX_WHEELS];
+  skog_soil_tyre_info soil[MC_MAX_WHEELS];
+  double rut[MC_MAX_WHEELS];
 };
 
 /* The URL the module gets: a log file's temporary in place of its path. */
@@ -126,6 +128,22 @@ int sim_publish_step(sim_publish *p, const sim *s, skog_error *err) {
   if (skog_telemetry_due(p->tel, SKOG_TELEMETRY_TYRES)) {
     for (int i = 0; i < m->nwheels; i++) sim_tyre_output(s, i, &p->out[i]);
     if ((rc = skog_telemetry_tyres(p->tel, p->out, (size_t)m->nwheels, err)) < 0) return rc;
+  }
+  if (sim_soil(s) && skog_telemetry_due(p->tel, SKOG_TELEMETRY_SOIL)) {
+    /* soft ground: each tyre's sinkage and compaction resistance, and the
+     * rut at its contact point */
+    skog_telemetry_soil_state so = SKOG_TELEMETRY_SOIL_STATE_INIT;
+    for (int i = 0; i < m->nwheels; i++) {
+      skog_tyre_output o = SKOG_TYRE_OUTPUT_INIT;
+      p->soil[i] = (skog_soil_tyre_info)SKOG_SOIL_TYRE_INFO_INIT;
+      sim_soil_info(s, i, &p->soil[i]); /* zeroed until the tyre has stepped on it */
+      sim_tyre_output(s, i, &o);
+      p->rut[i] = 0;
+      skog_soil_sinkage(sim_soil(s), o.contact_point[0], o.contact_point[1], &p->rut[i], NULL);
+    }
+    skog_soil_stats_get(sim_soil(s), &so.stats);
+    so.ntyres = m->nwheels, so.tyres = p->soil, so.rut_depth = p->rut;
+    if ((rc = skog_telemetry_soil(p->tel, &so, err)) < 0) return rc;
   }
   if (skog_telemetry_due(p->tel, SKOG_TELEMETRY_STATE)) {
     skog_telemetry_machine st = SKOG_TELEMETRY_MACHINE_INIT;

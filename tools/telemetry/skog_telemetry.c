@@ -20,6 +20,7 @@
 
 #include "skog_machine_state_t.h"
 #include "skog_run_info_t.h"
+#include "skog_soil_state_t.h"
 #include "skog_tyre_elements_t.h"
 #include "skog_tyre_forces_t.h"
 
@@ -53,11 +54,13 @@ struct skog_telemetry {
   tel_writer *writer;    /* a log file of our own */
   char ch_tyres[TEL_CHANNEL_MAX], ch_state[TEL_CHANNEL_MAX], ch_run[TEL_CHANNEL_MAX];
   char ch_elements[TEL_CHANNEL_MAX]; /* the prefix and SKOG_ELEMENTS_; the index follows */
+  char ch_soil[TEL_CHANNEL_MAX];
   double rate[3];                    /* by channel class */
   int element_all;
   int64_t last_slot[3];
   int due[3];
-  int64_t count[4];
+  int soil_due; /* with the tyres, and not cleared by them */
+  int64_t count[5];
 
   int started;
   double t0, t;
@@ -68,6 +71,8 @@ struct skog_telemetry {
   skog_tyre_forces_t tyres;
   double *tyre_cols;     /* TYRE_COLUMNS * max_tyres */
   int32_t *tyre_ints;    /* 2 * max_tyres */
+  double *soil_cols;     /* 4 * max_tyres: the soil message's double arrays */
+  int32_t *soil_ints;    /* max_tyres */
   double **tyre_dst[TYRE_COLUMNS];
 
   skog_tyre_elements_t elements;
@@ -181,6 +186,7 @@ int skog_telemetry_open(const skog_telemetry_options *opt, skog_telemetry **out,
   snprintf(tel->ch_state, sizeof tel->ch_state, "%s" SKOG_TELEMETRY_CHANNEL_STATE, prefix);
   snprintf(tel->ch_run, sizeof tel->ch_run, "%s" SKOG_TELEMETRY_CHANNEL_RUN, prefix);
   snprintf(tel->ch_elements, sizeof tel->ch_elements, "%s" SKOG_TELEMETRY_CHANNEL_ELEMENTS, prefix);
+  snprintf(tel->ch_soil, sizeof tel->ch_soil, "%s" SKOG_TELEMETRY_CHANNEL_SOIL, prefix);
   tel->rate[SKOG_TELEMETRY_TYRES] = o.tyre_rate;
   tel->rate[SKOG_TELEMETRY_STATE] = o.state_rate;
   tel->rate[SKOG_TELEMETRY_ELEMENTS] = o.element_rate;
@@ -199,7 +205,9 @@ int skog_telemetry_open(const skog_telemetry_options *opt, skog_telemetry **out,
   memcpy(tel->tyre_dst, dst, sizeof dst);
   tel->tyre_cols = calloc(TYRE_COLUMNS * (size_t)max_tyres, sizeof *tel->tyre_cols);
   tel->tyre_ints = calloc(2 * (size_t)max_tyres, sizeof *tel->tyre_ints);
-  if (!tel->tyre_cols || !tel->tyre_ints) {
+  tel->soil_cols = calloc(4 * (size_t)max_tyres, sizeof *tel->soil_cols);
+  tel->soil_ints = calloc((size_t)max_tyres, sizeof *tel->soil_ints);
+  if (!tel->tyre_cols || !tel->tyre_ints || !tel->soil_cols || !tel->soil_ints) {
     skog_telemetry_close(tel);
     return tel_fail(err, SKOG_ENOMEM, "telemetry: out of memory");
   }
@@ -298,12 +306,15 @@ int skog_telemetry_begin_step(skog_telemetry *tel, int64_t step, double t, doubl
   tel->utime = llround(t * 1e6);
   tel->distance = distance;
   for (int c = 0; c < 3; c++) tel->due[c] = slot_due(tel, c);
+  tel->soil_due = tel->due[SKOG_TELEMETRY_TYRES];
   return SKOG_OK;
 }
 
 int skog_telemetry_due(const skog_telemetry *tel, int channel_class) {
-  if (!tel || channel_class < 0 || channel_class > 2 || !tel->started) return 0;
-  return tel->due[channel_class];
+  if (!tel || channel_class < 0 || channel_class > 4 || channel_class == SKOG_TELEMETRY_RUN ||
+      !tel->started)
+    return 0;
+  return channel_class == SKOG_TELEMETRY_SOIL ? tel->soil_due : tel->due[channel_class];
 }
 
 /* Whether the caller's struct (of struct_size bytes) holds the field that
@@ -490,8 +501,61 @@ int skog_telemetry_state(skog_telemetry *tel, const skog_telemetry_machine *in, 
   return 1;
 }
 
+#define ST_OFF(field) offsetof(skog_soil_tyre_info, field)
+
+int skog_telemetry_soil(skog_telemetry *tel, const skog_telemetry_soil_state *in, skog_error *err) {
+  if (!tel || !in || in->struct_size < sizeof(size_t))
+    return tel_fail(err, SKOG_EINVAL, "telemetry: soil: NULL or no struct_size");
+  if (!tel->started)
+    return tel_fail(err, SKOG_EINVAL, "telemetry: soil: no skog_telemetry_begin_step yet");
+  if (!tel->soil_due) return 0;
+  skog_telemetry_soil_state s = SKOG_TELEMETRY_SOIL_STATE_INIT;
+  memcpy(&s, in, in->struct_size < sizeof s ? in->struct_size : sizeof s);
+  if (s.ntyres < 0 || s.ntyres > tel->max_tyres || (s.ntyres > 0 && (!s.tyres || !s.rut_depth)))
+    return tel_fail(err, SKOG_EINVAL, "telemetry: soil: ntyres %d (max_tyres %d) or no data",
+                    s.ntyres, tel->max_tyres);
+  size_t stride = s.ntyres ? s.tyres[0].struct_size : 0;
+  if (s.ntyres && stride < sizeof(size_t))
+    return tel_fail(err, SKOG_EINVAL, "telemetry: soil: struct_size %zu", stride);
+  const size_t n = (size_t)s.ntyres;
+  double *cols = tel->soil_cols;
+  int32_t *ints = tel->soil_ints;
+  for (size_t i = 0; i < n; i++) {
+    const char *t = (const char *)s.tyres + i * stride;
+    const size_t src[3] = {ST_OFF(sinkage), ST_OFF(compaction_resistance), ST_OFF(compaction_work)};
+    for (int c = 0; c < 3; c++) {
+      double v = 0;
+      if (has(stride, src[c], sizeof v)) memcpy(&v, t + src[c], sizeof v);
+      cols[c * n + i] = v;
+    }
+    cols[3 * n + i] = s.rut_depth[i];
+    int on = 0;
+    if (has(stride, ST_OFF(elements_on_soil), sizeof on)) memcpy(&on, t + ST_OFF(elements_on_soil), sizeof on);
+    ints[i] = on;
+  }
+  skog_soil_state_t m;
+  memset(&m, 0, sizeof m);
+  m.utime = tel->utime;
+  m.step = tel->step;
+  m.distance = tel->distance;
+  m.ntyres = (int16_t)n;
+  m.sinkage = cols, m.compaction_resistance = cols + n, m.compaction_work = cols + 2 * n;
+  m.rut_depth = cols + 3 * n, m.elements_on_soil = ints;
+  m.rut_depth_max = s.stats.rut_depth_max;
+  m.work_total = s.stats.compaction_work;
+  m.nodes_touched = s.stats.nodes_touched > INT64_MAX ? INT64_MAX : (int64_t)s.stats.nodes_touched;
+  int size = skog_soil_state_t_encoded_size(&m);
+  if (enc_reserve(tel, (size_t)size) != SKOG_OK)
+    return tel_fail(err, SKOG_ENOMEM, "telemetry: out of memory");
+  int rc = publish(tel, tel->ch_soil, size, skog_soil_state_t_encode(tel->enc, 0, size, &m), err);
+  if (rc != SKOG_OK) return rc;
+  tel->soil_due = 0;
+  tel->count[SKOG_TELEMETRY_SOIL]++;
+  return 1;
+}
+
 int64_t skog_telemetry_count(const skog_telemetry *tel, int channel_class) {
-  if (!tel || channel_class < 0 || channel_class > 3) return 0;
+  if (!tel || channel_class < 0 || channel_class > 4) return 0;
   return tel->count[channel_class];
 }
 
@@ -501,6 +565,8 @@ int skog_telemetry_close(skog_telemetry *tel) {
   if (tel->lcm) lcm_destroy(tel->lcm);
   free(tel->tyre_cols);
   free(tel->tyre_ints);
+  free(tel->soil_cols);
+  free(tel->soil_ints);
   free(tel->element_cols);
   free(tel->element_contact);
   free(tel->element_ids);

@@ -21,6 +21,8 @@
  * wait). Any other URL goes to lcm_create: udpm:// streams live to
  * lcm-logger, lcm-spy or any subscriber.
  *
+ * On soft ground, skog_telemetry_soil(tel, &soil, &err) too.
+ *
  * The module needs only the public Skog headers (it calls nothing in
  * libskog), the generated C types ($(LCMTYPES_A)) and liblcm. */
 #ifndef SKOG_TELEMETRY_H
@@ -41,6 +43,7 @@ extern "C" {
 #define SKOG_TELEMETRY_CHANNEL_STATE "SKOG_STATE"
 #define SKOG_TELEMETRY_CHANNEL_ELEMENTS "SKOG_ELEMENTS_"
 #define SKOG_TELEMETRY_CHANNEL_RUN "SKOG_RUN"
+#define SKOG_TELEMETRY_CHANNEL_SOIL "SKOG_SOIL"
 
 /* The default rate of the element channels, Hz of simulated time: every
  * step at 1 kHz would be the largest part of the log for a picture that
@@ -49,7 +52,7 @@ extern "C" {
 
 /* Channel classes, for skog_telemetry_due and skog_telemetry_count. */
 enum { SKOG_TELEMETRY_TYRES = 0, SKOG_TELEMETRY_STATE = 1, SKOG_TELEMETRY_ELEMENTS = 2,
-       SKOG_TELEMETRY_RUN = 3 };
+       SKOG_TELEMETRY_RUN = 3, SKOG_TELEMETRY_SOIL = 4 };
 
 typedef struct {
   size_t struct_size;
@@ -102,6 +105,19 @@ typedef struct {
 #define SKOG_TELEMETRY_MACHINE_INIT \
   {sizeof(skog_telemetry_machine), 0, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}, 0, 0, 0, NULL, 0, NULL}
 
+/* Soft ground at this step (skog.soil_state_t): what the soil knows of
+ * each tyre (skog_soil_tyre_info, read with the first one's struct_size as
+ * the stride), the rut depth at each tyre's contact point, and the soil as
+ * a whole (skog_soil_stats). */
+typedef struct {
+  size_t struct_size;
+  int ntyres;
+  const skog_soil_tyre_info *tyres; /* ntyres of them */
+  const double *rut_depth;          /* ntyres depths, m */
+  skog_soil_stats stats;
+} skog_telemetry_soil_state;
+#define SKOG_TELEMETRY_SOIL_STATE_INIT {sizeof(skog_telemetry_soil_state), 0, NULL, NULL, SKOG_SOIL_STATS_INIT}
+
 typedef struct skog_telemetry skog_telemetry;
 
 /* Opens the destination. SKOG_EINVAL for bad options (with the field
@@ -126,6 +142,9 @@ int skog_telemetry_tyres(skog_telemetry *tel, const skog_tyre_output *out, size_
 int skog_telemetry_elements(skog_telemetry *tel, int tyre, const skog_tyre_element *el,
                             size_t n, skog_error *err);
 int skog_telemetry_state(skog_telemetry *tel, const skog_telemetry_machine *m, skog_error *err);
+/* On SKOG_SOIL, due whenever SKOG_TYRES is (tyre_rate), whether or not
+ * skog_telemetry_tyres was called first. */
+int skog_telemetry_soil(skog_telemetry *tel, const skog_telemetry_soil_state *soil, skog_error *err);
 
 /* Messages published so far on a channel class (elements: all tyres). */
 int64_t skog_telemetry_count(const skog_telemetry *tel, int channel_class);
