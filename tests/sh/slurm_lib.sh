@@ -23,7 +23,11 @@ slurm_start() {
   slurm_pids="$!"
   # two free-looking ports from the PID, so that two tests do not collide
   port=$((20000 + ($$ % 2000) * 2))
-  cpus=$(nproc)
+  # The node claims 8 CPUs (config_overrides: slurmd takes the file's word
+  # over the hardware's), so that a test's small array starts in one
+  # scheduling pass: on 2 CPUs the second half of an array waited for the
+  # next pass, 3 s later. The tasks then share the machine's real cores.
+  cpus=8
   cat >"$sd/slurm.conf" <<CONF
 ClusterName=skogtest
 SlurmctldHost=localhost
@@ -47,6 +51,7 @@ JobCompType=jobcomp/none
 SwitchType=switch/none
 MpiDefault=none
 SchedulerType=sched/backfill
+SlurmdParameters=config_overrides
 SelectType=select/cons_tres
 SelectTypeParameters=CR_CPU
 ReturnToService=2

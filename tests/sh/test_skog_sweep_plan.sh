@@ -92,16 +92,48 @@ expect 0 "$sw" plan "$tmp/f.sweep" --all
 [ "$(wc -l <"$tmp/out")" -eq 2 ] || fail "no factors: not one run"
 grep -q '^id  *machine  *track$' "$tmp/out" || fail "plan --all header: $(head -n 1 "$tmp/out")"
 
-# bad sweep files: one line, naming file:line: [section]: key
-bad() { # LINE PATTERN: the sweep from stdin is refused at LINE with PATTERN
+# bad sweep files: one line, naming file:line: [section]: key. The first
+# two through the installed launcher; the rest are queued and given to
+# skog-sweep's own main() in one Python (the same code, the same messages
+# and exit status, without a Python start each).
+bad_cli() { # LINE PATTERN: the sweep from stdin is refused at LINE with PATTERN
   cat >"$tmp/bad.sweep"
   expect 1 "$sw" plan "$tmp/bad.sweep"
   grep -q "^skog-sweep: $tmp/bad.sweep:$1: $2" "$tmp/err" || fail "expected bad.sweep:$1: $2, got: $(cat "$tmp/err")"
 }
+bad() { # LINE PATTERN: queued; checked by check_bad below (the function
+  # runs in the pipeline's subshell: the count is the queue's length)
+  nbad=$(($(cat "$tmp/bad.cases" 2>/dev/null | wc -l) + 1))
+  cat >"$tmp/bad$nbad.sweep"
+  printf '%s\t%s\t%s\n' "$tmp/bad$nbad.sweep" "$1" "$2" >>"$tmp/bad.cases"
+}
+check_bad() {
+  PYTHONDONTWRITEBYTECODE=1 python3 - "$b/lib/skog-sweep" "$tmp/bad.cases" <<'PY'
+import contextlib, io, re, sys
+sys.path.insert(0, sys.argv[1])
+from skog_sweep.cli import main
+n = 0
+for case in open(sys.argv[2]).read().splitlines():
+    path, line, pattern = case.split("\t")
+    err, out = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stderr(err), contextlib.redirect_stdout(out):
+        rc = main(["plan", path])
+    msg = err.getvalue()
+    # the pattern is grep's (basic): its parentheses are literal
+    want = "skog-sweep: " + re.escape(path) + ":" + line + ": " + re.sub(r"(?<!\\)([()])", r"\\\1", pattern)
+    ok = rc == 1 and out.getvalue() == "" and msg.count("\n") == 1 and re.match(want, msg)
+    if not ok:
+        sys.exit(f"FAIL: {path}: expected exit 1 and one line {want!r}; got exit {rc}: {msg!r}")
+    n += 1
+if n < 15:
+    sys.exit(f"FAIL: only {n} bad sweep files queued")
+print(f"bad sweep files: {n} refused with file and line")
+PY
+}
 printf 'skog-sweep 1\n[base]\nmachine = m.machine\ntrack = t.grid\ncolour = red\n' |
-  bad 5 '\[base\]: colour: unknown key'
+  bad_cli 5 '\[base\]: colour: unknown key'
 printf 'skog-sweep 1\n[base]\nmachine = m.machine\n\ntrack = none.grid\n' |
-  bad 5 '\[base\]: track: none.grid: no such file'
+  bad_cli 5 '\[base\]: track: none.grid: no such file'
 printf 'skog-sweep 1\n[base]\nmachine = m.machine\ntrack = t.grid\n[factors]\npayload =\n' |
   bad 6 '\[factors\]: payload: empty factor'
 printf 'skog-sweep 1\n[base]\nmachine = m.machine\ntrack = t.grid\n[factors]\npayload = # none\n' |
@@ -134,6 +166,7 @@ printf 'skog-sweep 1\n[base]\nmachine = "m.machine\n' | bad 3 '\[base\]: machine
 printf 'skog-sweep 1\n[sweep]\nname = a/b\n' | bad 3 "\[sweep\]: name: 'a/b'"
 printf 'skog-sweep 1\n[base]\nmachine = m.machine\ntrack = t.grid\nfollow_line = maybe\n' |
   bad 5 "\[base\]: follow_line: 'maybe': must be yes or no"
+check_bad
 printf 'skog-sweep 1\n[base]\nmachine = m.machine\n' >"$tmp/bad.sweep"
 expect 1 "$sw" plan "$tmp/bad.sweep"
 grep -q "bad.sweep: track: required" "$tmp/err" || fail "a missing track: $(cat "$tmp/err")"
