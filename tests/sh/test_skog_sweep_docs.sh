@@ -26,6 +26,15 @@ strip <"$top/sweeps/track5-tyre-payload.sweep" >"$tmp/file.sweep"
 cmp -s "$tmp/page.sweep" "$tmp/file.sweep" ||
   { diff "$tmp/page.sweep" "$tmp/file.sweep"; fail "the page's sweep file is not sweeps/track5-tyre-payload.sweep"; }
 
+# the page's [runs] example, in place of the factors, is a plan of 2 runs
+awk '/^    \[runs\]$/ { on = 1 } on && /^[^ ]/ { exit } on { sub(/^    /, ""); print }' "$doc" >"$tmp/runs"
+[ "$(wc -l <"$tmp/runs")" -ge 3 ] || fail "no [runs] example found in docs/skog-sweep.md"
+# (in the scratch folder: its paths, relative to sweeps/, made absolute)
+sed '/^\[factors\]/,$d' "$top/sweeps/track5-tyre-payload.sweep" | cat - "$tmp/runs" |
+  sed "s|\.\./|$top/|g" >"$tmp/runs.sweep"
+expect 0 "$b/bin/skog-sweep" plan "$tmp/runs.sweep"
+[ "$(wc -l <"$tmp/out")" -eq 3 ] || fail "the page's [runs] example: $(cat "$tmp/out")"
+
 # the study's results are the sweep files', under build/: start afresh
 rm -rf "$top/build/sweeps/tyre-payload" "$top/build/sweeps/tyre-payload-slurm" \
   "$top/build/sweeps/soft-tyre-payload" "$top/build/sweeps/level.grid"
