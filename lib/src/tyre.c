@@ -96,11 +96,12 @@ int skog_tyre_create(const skog_tyre_params *params, skog_tyre **out, skog_error
   t->ring_d = calloc(all, sizeof *t->ring_d);
   t->ring_p = calloc(all, sizeof *t->ring_p);
   t->pinned = calloc(all, sizeof *t->pinned);
-  t->ring_work = malloc(9 * ne * sizeof *t->ring_work);
-  t->ring_soil = malloc(ne * sizeof *t->ring_soil);
+  t->ring_work = malloc(12 * ne * sizeof *t->ring_work);
+  t->ring_window_pinned = malloc(ne * sizeof *t->ring_window_pinned);
+  t->ring_soil = malloc(2 * ne * sizeof *t->ring_soil);
   if (!t->cphi || !t->sphi || !t->disc || !t->state_s || !t->state_q || !t->defl ||
       !t->contact_of || !t->contact || !t->dres || !t->gap || !t->ring_d || !t->ring_p ||
-      !t->pinned || !t->ring_work || !t->ring_soil) {
+      !t->pinned || !t->ring_work || !t->ring_window_pinned || !t->ring_soil) {
     skog_tyre_free(t);
     return sk_fail(err, SKOG_ENOMEM, "out of memory for a tyre of %zu elements", all);
   }
@@ -170,6 +171,7 @@ void skog_tyre_free(skog_tyre *t) {
   free(t->ring_p);
   free(t->pinned);
   free(t->ring_work);
+  free(t->ring_window_pinned);
   free(t->ring_soil);
   free(t);
 }

@@ -85,12 +85,14 @@ typedef struct {
   long solves;            /* disc rings solved */
   long active_set_passes; /* passes of the active-set update */
   long newton_steps;      /* Newton steps over all passes */
+  long elements;          /* elements solved, summed over the solves (a window's, or the ring's) */
 } sk_ring_stats;
 
-/* How elements are searched: the fast path culls and uses the grid search
- * of tyre_search_grid.c; the reference path raycasts every element from its
- * disc centre with skog_terrain_raycast. Both must give the same forces
- * (test_tyre_fastpath.c). */
+/* How elements are searched and rings solved: the fast path culls, uses
+ * the grid search of tyre_search_grid.c and solves each disc's ring by a
+ * window (tyre_ring.c); the reference path raycasts every element from its
+ * disc centre with skog_terrain_raycast and solves the whole ring. Both
+ * must give the same forces (test_tyre_fastpath.c). */
 enum { SK_TYRE_PATH_FAST = 0, SK_TYRE_PATH_REFERENCE = 1 };
 
 struct skog_tyre {
@@ -120,8 +122,9 @@ struct skog_tyre {
   double *gap;               /* g_i of the last search, -INFINITY: no ground */
   double *ring_d, *ring_p;   /* the ring's d_i (free elements too) and p_i */
   unsigned char *pinned;     /* held at the ground's bound */
-  double *ring_work;         /* scratch of the solve: 9 ne */
-  const sk_soil_law **ring_soil; /* ne: the laws of one disc's elements */
+  double *ring_work;         /* scratch of the solve and its window: 12 ne */
+  unsigned char *ring_window_pinned; /* ne: the window's pinned flags */
+  const sk_soil_law **ring_soil; /* 2 ne: the laws of one disc's elements, and of its window */
   sk_ring_stats ring_stats;  /* counts since create, for benches */
   int stepped;               /* a step has filled the results */
   int searched;              /* elements whose ray was searched in the last step */
@@ -186,6 +189,11 @@ typedef struct {
   const sk_soil_law *const *soil; /* NULL, or n entries (NULL: rigid ground) */
   double tol;                     /* KKT tolerance, N per element */
   int max_passes, max_newton;     /* the solver's budget */
+  /* 0: the whole ring. 1: an open chain, a window of a ring, whose two
+   * ends continue into linear free tails: the neighbour missing beyond
+   * each end is rho times that end (rho: the tails' decay per element). */
+  int chain;
+  double rho;
 } sk_ring_problem;
 
 /* Solves pb: d (n, in: warm start; out: the deflections), p (n, out: the
@@ -199,12 +207,32 @@ int sk_ring_solve(const sk_ring_problem *pb, double *d, double *p, unsigned char
 /* The solver's budget per disc and step; a ring needs a handful of each. */
 #define SK_RING_MAX_PASSES 50
 #define SK_RING_MAX_NEWTON 50
+/* The tyre's windows: k2's share of the tails below this fraction of the
+ * tolerance, so that a window's answer is the whole ring's to about
+ * 1e-2 tol / k1 in d. */
+#define SK_RING_WINDOW_TOL 1e-2
+
+/* The root rho in [0, 1) of k rho^2 - (k1 + 2 k) rho + k = 0: how a
+ * linear free stretch decays per element; 1 when it does not (k1 = 0). */
+double sk_ring_decay(double k1, double k);
+
+/* Solves a ring (pb->chain = 0, as sk_ring_solve) by a window round its
+ * constrained elements: the window widened until k2's share of the free
+ * tails beyond it is below tol_window per element, the tails then filled
+ * in closed form; the whole ring when the window would be most of it.
+ * The result meets the conditions of sk_ring_solve on the whole ring to
+ * pb->tol, and differs from sk_ring_solve's by about tol_window / k1 in d.
+ * work: scratch of 12 n; wpinned: n; wsoil: n. */
+int sk_ring_solve_window(const sk_ring_problem *pb, double tol_window, double *d, double *p,
+                         unsigned char *pinned, double *work, unsigned char *wpinned,
+                         const sk_soil_law **wsoil, sk_ring_stats *stats);
 
 /* INTERRADIAL_MODEL = 1: solves every disc's ring over the search's
  * candidates (their g and soil laws), keeps in the contact list only the
  * elements the ground pushes (with their d, p and z), sets defl to the
- * ring's deflections (free elements too) and contact_of. SKOG_OK or
- * SKOG_ENOCONV. */
+ * ring's deflections (free elements too) and contact_of. The fast path
+ * solves by windows (sk_ring_solve_window), the reference path the whole
+ * ring. SKOG_OK or SKOG_ENOCONV. */
 int sk_ring_contacts(skog_tyre *t);
 
 /* --- tyre_force.c ------------------------------------------------------- */

@@ -14,7 +14,15 @@
  * Sherman–Morrison when none is), and the set is updated from the signs of
  * the pinned elements' ground forces and the free ones' violations. The
  * ring's matrix is an M-matrix, so the set settles in a few passes; the
- * previous step's set is the warm start. */
+ * previous step's set is the warm start.
+ *
+ * The tyre's discs solve only a window of the ring (sk_ring_contacts): far
+ * from the ground the free deflections decay like rho^m, and once they are
+ * small enough that k2's term is below the tolerance, the rest of the ring
+ * is a linear free stretch whose answer is known in closed form. The
+ * window is then an open chain whose two ends continue into those tails
+ * (each end's missing neighbour is rho times the end), and the tails are
+ * filled in afterwards. */
 #include <float.h>
 #include <math.h>
 #include <string.h>
@@ -54,8 +62,9 @@ static inline double spring(double k1, double k2, double d) { return k1 * d + k2
  * (soil) push; zero at equilibrium for a free element. */
 static inline double residual(const sk_ring_problem *pb, const double *d, int i) {
   const int n = pb->n;
-  const int im = i == 0 ? n - 1 : i - 1, ip = i == n - 1 ? 0 : i + 1;
-  double r = spring(pb->k1, pb->k2, d[i]) + pb->k * (2 * d[i] - d[im] - d[ip]);
+  const double dm = i > 0 ? d[i - 1] : pb->chain ? pb->rho * d[0] : d[n - 1];
+  const double dp = i < n - 1 ? d[i + 1] : pb->chain ? pb->rho * d[n - 1] : d[0];
+  double r = spring(pb->k1, pb->k2, d[i]) + pb->k * (2 * d[i] - dm - dp);
   if (pb->soil && pb->soil[i]) {
     double ds;
     r -= pb->soil[i]->area * sk_soil_pressure(pb->soil[i], pb->g[i] - d[i], &ds);
@@ -67,12 +76,56 @@ static double energy(const sk_ring_problem *pb, const double *d) {
   const int n = pb->n;
   double e = 0;
   for (int i = 0; i < n; i++) {
-    const int ip = i == n - 1 ? 0 : i + 1;
-    double a = fabs(d[i]), diff = d[ip] - d[i];
-    e += 0.5 * pb->k1 * a * a + pb->k2 * a * a * a / 3.0 + 0.5 * pb->k * diff * diff;
+    double a = fabs(d[i]);
+    e += 0.5 * pb->k1 * a * a + pb->k2 * a * a * a / 3.0;
+    if (i < n - 1 || !pb->chain) {
+      double diff = d[i == n - 1 ? 0 : i + 1] - d[i];
+      e += 0.5 * pb->k * diff * diff;
+    }
     if (pb->soil && pb->soil[i]) e += soil_energy(pb->soil[i], pb->g[i] - d[i]);
   }
+  /* A chain's tails: a linear free stretch from an end at d holds
+   * k (1 - rho) d^2 / 2 (its gradient is the ghost neighbour's pull). */
+  if (pb->chain) e += 0.5 * pb->k * (1 - pb->rho) * (d[0] * d[0] + d[n - 1] * d[n - 1]);
   return e;
+}
+
+/* The Thomas algorithm along len rows of the ring from row `start` on
+ * (wrapping round), as an open chain: no neighbour before its first row or
+ * after its last. Diagonal b, off-diagonals -k, right side r, solved in
+ * place into r; a pinned row is the identity with zero right side and
+ * cuts the chain again. w is scratch of 2n. */
+static void chain_solve(int n, int start, int len, double k, const double *b,
+                        const unsigned char *pinned, double *r, double *w) {
+  double *cp = w, *dp = w + n;
+  double prev_c = 0, prev_d = 0;
+  int prev_pinned = 1;
+  int i = start;
+  for (int m = 0; m < len; m++, i = i == n - 1 ? 0 : i + 1) {
+    if (pinned[i]) {
+      r[i] = 0;
+      prev_c = 0, prev_d = 0, prev_pinned = 1;
+      continue;
+    }
+    /* row: -k x_{i-1} + b_i x_i - k x_{i+1} = r_i, x_{i-1} = prev_d - prev_c x_i */
+    const int ip = i == n - 1 ? 0 : i + 1;
+    const double inv = 1.0 / (prev_pinned ? b[i] : b[i] + k * prev_c); /* one division */
+    const double c = m == len - 1 || pinned[ip] ? 0 : -k * inv;
+    const double dd = (prev_pinned ? r[i] : r[i] + k * prev_d) * inv;
+    cp[i] = c, dp[i] = dd;
+    prev_c = c, prev_d = dd, prev_pinned = 0;
+  }
+  /* Back substitution (i is now one past the last row). */
+  double next = 0;
+  for (int m = len - 1; m >= 0; m--) {
+    i = i == 0 ? n - 1 : i - 1;
+    if (pinned[i]) {
+      next = 0;
+    } else {
+      r[i] = dp[i] - cp[i] * next;
+      next = r[i];
+    }
+  }
 }
 
 /* Solves the tridiagonal system with diagonal b, off-diagonals -k between
@@ -83,41 +136,11 @@ static void ring_linear_solve(int n, double k, const double *b, const unsigned c
   int cut = -1;
   for (int i = 0; i < n && cut < 0; i++)
     if (pinned[i]) cut = i;
-  double *cp = w, *dp = w + n;
+  double *cp = w;
   if (cut >= 0) {
-    /* A chain starting after the pinned element `cut`: the Thomas
-     * algorithm; a pinned row inside the chain cuts it again. The index
-     * walks the ring from cut + 1 round to cut - 1 (no division). */
+    /* A chain from after the pinned element `cut` round to before it. */
     r[cut] = 0;
-    double prev_c = 0, prev_d = 0;
-    int prev_pinned = 1;
-    int i = cut;
-    for (int m = 1; m < n; m++) {
-      i = i == n - 1 ? 0 : i + 1;
-      if (pinned[i]) {
-        r[i] = 0;
-        prev_c = 0, prev_d = 0, prev_pinned = 1;
-        continue;
-      }
-      /* row: -k x_{i-1} + b_i x_i - k x_{i+1} = r_i, x_{i-1} = prev_d - prev_c x_i */
-      const int ip = i == n - 1 ? 0 : i + 1;
-      const double inv = 1.0 / (prev_pinned ? b[i] : b[i] + k * prev_c); /* one division */
-      const double c = pinned[ip] ? 0 : -k * inv;
-      const double dd = (prev_pinned ? r[i] : r[i] + k * prev_d) * inv;
-      cp[i] = c, dp[i] = dd;
-      prev_c = c, prev_d = dd, prev_pinned = 0;
-    }
-    /* Back substitution towards the cut (i is now cut - 1). */
-    double next = 0;
-    for (int m = n - 1; m >= 1; m--) {
-      if (pinned[i]) {
-        next = 0;
-      } else {
-        r[i] = dp[i] - cp[i] * next;
-        next = r[i];
-      }
-      i = i == 0 ? n - 1 : i - 1;
-    }
+    chain_solve(n, cut == n - 1 ? 0 : cut + 1, n - 1, k, b, pinned, r, w);
     return;
   }
   /* No pinned element: a cyclic system, A = T + u v^T with T tridiagonal
@@ -152,35 +175,50 @@ static void ring_linear_solve(int n, double k, const double *b, const unsigned c
   for (int i = 0; i < n; i++) r[i] -= fact * z[i];
 }
 
-/* The free elements' residuals into rhs (negated, the Newton right side)
- * and the Jacobian's diagonal into diag; pinned rows are zero. Returns the
- * largest |residual|. */
+static void linear_solve(const sk_ring_problem *pb, const double *b, const unsigned char *pinned,
+                         double *r, double *w) {
+  if (pb->chain)
+    chain_solve(pb->n, 0, pb->n, pb->k, b, pinned, r, w);
+  else
+    ring_linear_solve(pb->n, pb->k, b, pinned, r, w);
+}
+
+/* Every element's residual into rhs (negated, the Newton right side; the
+ * linear solves zero the pinned rows, whose residuals the active-set
+ * update reads first) and the Jacobian's diagonal into diag (1 on pinned
+ * rows). Returns the largest |residual| of a free element. */
 static double residuals(const sk_ring_problem *pb, const double *d, const unsigned char *pinned,
                         double *rhs, double *diag) {
   const int n = pb->n;
   const double k1 = pb->k1, k2 = pb->k2, k = pb->k;
+  /* The neighbours beyond the ends: the ring's own, or a chain's tails. */
+  const double before = pb->chain ? pb->rho * d[0] : d[n - 1];
+  const double after = pb->chain ? pb->rho * d[n - 1] : d[0];
   double worst = 0;
   for (int i = 0; i < n; i++) {
-    const double di = d[i], dm = d[i == 0 ? n - 1 : i - 1], dp = d[i == n - 1 ? 0 : i + 1];
+    const double di = d[i], dm = i == 0 ? before : d[i - 1], dp = i == n - 1 ? after : d[i + 1];
     const double a = fabs(di);
     const double r = k1 * di + k2 * di * a + k * (2 * di - dm - dp);
     const double free_row = pinned[i] ? 0.0 : 1.0;
-    rhs[i] = -r * free_row;
+    rhs[i] = -r;
     diag[i] = pinned[i] ? 1.0 : k1 + 2 * k2 * a + 2 * k;
     const double ar = fabs(r) * free_row;
     worst = ar > worst ? ar : worst;
   }
+  if (pb->chain) {
+    if (!pinned[0]) diag[0] -= k * pb->rho;
+    if (!pinned[n - 1]) diag[n - 1] -= k * pb->rho;
+  }
   if (pb->soil) {
-    /* The soil's push on its free elements (§16), and its slope. */
+    /* The soil's push (§16), and on free elements its slope. */
     worst = 0;
     for (int i = 0; i < n; i++) {
-      if (pinned[i]) continue;
       if (pb->soil[i]) {
         double ds;
         rhs[i] += pb->soil[i]->area * sk_soil_pressure(pb->soil[i], pb->g[i] - d[i], &ds);
-        diag[i] += pb->soil[i]->area * ds;
+        if (!pinned[i]) diag[i] += pb->soil[i]->area * ds;
       }
-      worst = fabs(rhs[i]) > worst ? fabs(rhs[i]) : worst;
+      if (!pinned[i]) worst = fabs(rhs[i]) > worst ? fabs(rhs[i]) : worst;
     }
   }
   return worst;
@@ -202,7 +240,7 @@ static int newton(const sk_ring_problem *pb, double *d, const unsigned char *pin
   while (worst > tol) {
     if (steps == budget) return -1;
     steps++;
-    ring_linear_solve(n, pb->k, diag, pinned, rhs, scratch);
+    linear_solve(pb, diag, pinned, rhs, scratch);
     for (int i = 0; i < n; i++) trial[i] = d[i] + rhs[i];
     double worst_t = residuals(pb, trial, pinned, rhs_t, diag_t);
     if (!(worst_t < worst) && !(worst_t <= tol)) {
@@ -265,17 +303,18 @@ int sk_ring_solve(const sk_ring_problem *pb, double *d, double *p, unsigned char
     if (st) st->newton_steps += used < 0 ? pb->max_newton : used;
     if (used < 0) return SKOG_ENOCONV;
     int changed = 0;
+    const double *rhs = nwork; /* Newton's last residuals, those of d */
     for (int i = 0; i < n; i++) {
       if (pinned[i]) {
         /* The ground force must push: release a pull. */
-        if (residual(pb, d, i) < -tol) pinned[i] = 0, changed = 1;
+        if (-rhs[i] < -tol) pinned[i] = 0, changed = 1;
       } else if (d[i] < lb[i]) {
         pinned[i] = 1, d[i] = lb[i], changed = 1;
       }
     }
     if (!changed) break;
   }
-  if (st) st->active_set_passes += passes + 1, st->solves++;
+  if (st) st->active_set_passes += passes + 1, st->solves++, st->elements += n;
   if (passes == pb->max_passes) return SKOG_ENOCONV;
   /* The set has settled and Newton's last residuals are those of d: one
    * step more, which quadratic convergence takes to rounding, so that the
@@ -283,15 +322,19 @@ int sk_ring_solve(const sk_ring_problem *pb, double *d, double *p, unsigned char
    * differentiates the force by the hub's state). Not needed when the
    * residual is already a millionth of the tolerance (a warm start
    * polished the step before, on ground that has not changed). */
-  if (worst > 1e-6 * tol) {
-    double *rhs = nwork, *diag = nwork + n;
-    ring_linear_solve(n, pb->k, diag, pinned, rhs, nwork + 3 * n);
+  double *rhs = nwork;
+  const int polish = worst > 1e-6 * tol;
+  if (polish) {
+    double *diag = nwork + n;
+    linear_solve(pb, diag, pinned, rhs, nwork + 3 * n);
     for (int i = 0; i < n; i++) d[i] += rhs[i];
   }
+  double check = 0;
   for (int i = 0; i < n; i++) {
     double total = 0;
     if (pinned[i]) {
-      total = residual(pb, d, i); /* the ring's push less the soil's */
+      /* the ring's push less the soil's: Newton's last, unless polished */
+      total = polish ? residual(pb, d, i) : -rhs[i];
       if (pb->soil && pb->soil[i]) {
         double ds;
         total += pb->soil[i]->area * sk_soil_pressure(pb->soil[i], pb->g[i] - d[i], &ds);
@@ -302,8 +345,119 @@ int sk_ring_solve(const sk_ring_problem *pb, double *d, double *p, unsigned char
     }
     /* p_i: what the ground pushes with, the soil's and the bound's. */
     p[i] = total > 0 ? total : 0;
-    if (!isfinite(d[i]) || !isfinite(p[i])) return SKOG_ENOCONV;
+    check += d[i] + p[i]; /* a NaN or an infinity anywhere stays in the sum */
   }
+  return isfinite(check) ? SKOG_OK : SKOG_ENOCONV;
+}
+
+/* --- a window of the ring -------------------------------------------------- */
+
+double sk_ring_decay(double k1, double k) {
+  if (!(k > 0)) return 0;
+  if (!(k1 > 0)) return 1;
+  const double b = (k1 + 2 * k) / k;
+  return 2.0 / (b + sqrt(b * b - 4)); /* the smaller root, 1 / the larger: no cancellation */
+}
+
+/* The smallest arc of the ring that holds every constrained element:
+ * the complement of the longest cyclic run without one. Its first element
+ * in *start, its length returned (0: none constrained); the largest
+ * |bound| over it in *bound. */
+static int constrained_arc(const sk_ring_problem *pb, int *start, double *bound) {
+  const int n = pb->n;
+  int first = -1, prev = -1, longest = -1, after = 0;
+  double b = 0;
+  for (int i = 0; i < n; i++) {
+    const double g = pb->g[i];
+    if (!(g > -INFINITY)) continue;
+    const double lb = fabs(pb->soil && pb->soil[i] ? g - pb->soil[i]->depth : g), a = fabs(g);
+    b = a > b ? a : b;
+    b = lb > b ? lb : b;
+    if (first < 0)
+      first = i;
+    else if (i - prev - 1 > longest)
+      longest = i - prev - 1, after = i;
+    prev = i;
+  }
+  if (first < 0) return 0;
+  if (n - 1 - prev + first > longest) longest = n - 1 - prev + first, after = first;
+  *start = after;
+  *bound = b;
+  return n - longest;
+}
+
+/* Copies len items of size `size` from the ring src, starting at item
+ * `from`, into the contiguous dst (to_ring = 0), or back (to_ring = 1):
+ * at most two pieces, the ring's end wrapping to its start. */
+static void ring_copy(void *ring, void *flat, size_t size, int n, int from, int len, int to_ring) {
+  const int first_piece = len < n - from ? len : n - from;
+  char *r = ring, *f = flat;
+  if (to_ring) {
+    memcpy(r + (size_t)from * size, f, (size_t)first_piece * size);
+    memcpy(r, f + (size_t)first_piece * size, (size_t)(len - first_piece) * size);
+  } else {
+    memcpy(f, r + (size_t)from * size, (size_t)first_piece * size);
+    memcpy(f + (size_t)first_piece * size, r, (size_t)(len - first_piece) * size);
+  }
+}
+
+int sk_ring_solve_window(const sk_ring_problem *pb, double tol_window, double *d, double *p,
+                         unsigned char *pinned, double *work, unsigned char *wpinned,
+                         const sk_soil_law **wsoil, sk_ring_stats *st) {
+  const int n = pb->n;
+  const double rho = sk_ring_decay(pb->k1, pb->k);
+  int start = 0;
+  double bound = 0;
+  const int span = constrained_arc(pb, &start, &bound);
+  /* Tails at least this long: rho^L below 2^-60, so that the two tails
+   * meeting behind the tyre do not see each other. */
+  const double log_rho = rho > 0 && rho < 1 ? log(rho) : -INFINITY;
+  const int tail_min = rho > 0 ? (int)ceil(-60 * 0.69314718055994531 / log_rho) : 1;
+  if (span == 0 || !(rho < 1) || span + tail_min > n) return sk_ring_solve(pb, d, p, pinned, work, st);
+  /* Beyond an end at e the tail is linear to k2 rho^2 e^2 (its first
+   * element's residual): the end may be at most e_max. No free deflection
+   * exceeds the largest bound, and it falls by rho an element past the
+   * arc: the margin that reaches e_max, checked after the solve. */
+  const double e_max = pb->k2 > 0 && rho > 0 ? sqrt(tol_window / pb->k2) / rho : INFINITY;
+  int margin = bound > e_max ? (int)ceil(log(e_max / bound) / log_rho) : 0;
+  double *gw = work + 9 * n, *dw = work + 10 * n, *pw = work + 11 * n;
+  sk_ring_problem sub = *pb;
+  sub.chain = 1, sub.rho = rho, sub.g = gw, sub.soil = pb->soil ? wsoil : NULL;
+  int w, first;
+  for (;;) {
+    w = span + 2 * margin;
+    if (w + tail_min > n) return sk_ring_solve(pb, d, p, pinned, work, st);
+    first = start - margin;
+    if (first < 0) first += n;
+    ring_copy((void *)pb->g, gw, sizeof *gw, n, first, w, 0);
+    ring_copy(d, dw, sizeof *dw, n, first, w, 0);
+    ring_copy(pinned, wpinned, sizeof *wpinned, n, first, w, 0);
+    if (pb->soil) ring_copy((void *)pb->soil, wsoil, sizeof *wsoil, n, first, w, 0);
+    sub.n = w;
+    int rc = sk_ring_solve(&sub, dw, pw, wpinned, work, st);
+    if (rc != SKOG_OK) return rc;
+    const double e = fmax(fabs(dw[0]), fabs(dw[w - 1]));
+    if (pb->k2 * rho * rho * e * e <= tol_window) break;
+    margin += margin / 2 + 2; /* the guess was short (rare): wider */
+  }
+  ring_copy(d, dw, sizeof *dw, n, first, w, 1);
+  ring_copy(p, pw, sizeof *pw, n, first, w, 1);
+  ring_copy(pinned, wpinned, sizeof *wpinned, n, first, w, 1);
+  /* The tails, the rest of the ring from the window's end round to its
+   * start: the linear free stretch from each end, A rho^m + B rho^(L+1-m),
+   * built in gw (free now), stopped where it falls below 1e-290 (no
+   * subnormals). */
+  const int tail = n - w, from = first + w < n ? first + w : first + w - n;
+  double vb = dw[w - 1], va = dw[0];
+  int m = 0;
+  for (; m < tail && fabs(vb) >= 1e-290; m++) gw[m] = vb *= rho;
+  for (; m < tail; m++) gw[m] = 0;
+  for (m = tail - 1; m >= 0 && fabs(va) >= 1e-290; m--) gw[m] += va *= rho;
+  ring_copy(d, gw, sizeof *gw, n, from, tail, 1);
+  for (m = 0; m < tail; m++) pw[m] = 0;
+  ring_copy(p, pw, sizeof *pw, n, from, tail, 1);
+  memset(wpinned, 0, (size_t)tail);
+  ring_copy(pinned, wpinned, sizeof *wpinned, n, from, tail, 1);
   return SKOG_OK;
 }
 
@@ -316,6 +470,7 @@ int sk_ring_contacts(skog_tyre *t) {
   pb.k1 = t->k1, pb.k2 = t->k2, pb.k = t->k;
   pb.tol = 1e-9 * (t->k1 + t->k) * t->p.unloaded_radius; /* §4 */
   pb.max_passes = SK_RING_MAX_PASSES, pb.max_newton = SK_RING_MAX_NEWTON;
+  pb.chain = 0, pb.rho = 0;
   int kept = 0;
   for (int j = 0; j < t->nd; j++) {
     sk_disc_result *dr = &t->dres[j];
@@ -343,7 +498,11 @@ int sk_ring_contacts(skog_tyre *t) {
     }
     pb.g = gap;
     pb.soil = any_soil ? t->ring_soil : NULL;
-    int rc = sk_ring_solve(&pb, d, p, pinned, t->ring_work, &t->ring_stats);
+    int rc = t->path == SK_TYRE_PATH_REFERENCE
+                 ? sk_ring_solve(&pb, d, p, pinned, t->ring_work, &t->ring_stats)
+                 : sk_ring_solve_window(&pb, SK_RING_WINDOW_TOL * pb.tol, d, p, pinned,
+                                        t->ring_work, t->ring_window_pinned, t->ring_soil + ne,
+                                        &t->ring_stats);
     if (rc != SKOG_OK) return rc;
     for (int i = 0; i < ne; i++) defl[i] = d[i];
     /* In contact: the ground pushes (§4); the others are free, deflected

@@ -6,7 +6,8 @@
  * second (all 360, the rate at which the ring is evaluated), how many
  * element rays were searched and how many touched; beside it the baseline
  * measured in the same run, the reference path (every element raycast
- * with skog_terrain_raycast, no culling), and the ratio. docs/model.md
+ * with skog_terrain_raycast, no culling, the whole ring solved rather
+ * than a window), and the ratio. docs/model.md
  * ("Speed") has the instruction counts. Asserts nothing about time. */
 #include <math.h>
 #include <stdio.h>
@@ -63,6 +64,7 @@ static skog_terrain *stony_grid(int flat) {
 typedef struct {
   double us;       /* CPU microseconds per step */
   double passes, newton; /* the ring solve: active-set passes and Newton steps per disc solved */
+  double window;   /* elements solved per disc (the window; the ring's N on the reference path) */
   double searched; /* element rays searched per step */
   double touching; /* elements in contact per step */
 } sk_bench_result;
@@ -95,6 +97,7 @@ static sk_bench_result run(skog_tyre *tyre, const skog_terrain *terrain, int pat
   sk_bench_result r = {us,
                        (double)(tyre->ring_stats.active_set_passes - st0.active_set_passes) * per,
                        (double)(tyre->ring_stats.newton_steps - st0.newton_steps) * per,
+                       (double)(tyre->ring_stats.elements - st0.elements) * per,
                        (double)searched / steps, (double)touching / steps};
   return r;
 }
@@ -110,10 +113,10 @@ static void line(const char *name, skog_tyre *tyre, skog_tyre *literal,
   sk_bench_result r = run(tyre, terrain, SK_TYRE_PATH_REFERENCE, steps / 20);
   double n = (double)skog_tyre_element_count(tyre);
   printf("  %-28s %6.2f us/step %5.1f M elem/s %5.1f searched %4.1f touching; ring %4.0f %% "
-         "(%.2f passes, %.2f Newton a disc) | first build %6.2f us (%.2fx) | reference %6.1f us "
-         "(%.1fx)\n",
+         "(%.2f passes, %.2f Newton, %.1f of %d elements a disc) | first build %6.2f us (%.2fx) | "
+         "reference %6.1f us (%.1fx)\n",
          name, f.us, n / f.us, f.searched, f.touching, 100 * (f.us - l.us) / f.us, f.passes,
-         f.newton, l.us, f.us / l.us, r.us, r.us / f.us);
+         f.newton, f.window, tyre->ne, l.us, f.us / l.us, r.us, r.us / f.us);
 }
 
 int main(void) {

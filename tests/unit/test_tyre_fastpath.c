@@ -1,8 +1,9 @@
 /* The fast path (culling by a height bound, the search started where the
- * element's segment goes below it, the tyre's own grid search) against
- * the reference path (every element raycast from its disc centre with
- * skog_terrain_raycast): the same elements in contact, the same
- * deflections and forces, on every kind of ground and wheel pose. */
+ * element's segment goes below it, the tyre's own grid search, each
+ * disc's ring solved by a window) against the reference path (every
+ * element raycast from its disc centre with skog_terrain_raycast, the
+ * whole ring solved): the same elements in contact, the same deflections
+ * and forces, on every kind of ground and wheel pose. */
 #include "test_tyre_util.h"
 
 #define PI 3.14159265358979323846

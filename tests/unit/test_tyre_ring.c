@@ -12,9 +12,11 @@
 #define N_MAX 1440
 
 typedef struct {
-  double g[N_MAX], d[N_MAX], p[N_MAX], work[9 * N_MAX];
-  unsigned char pinned[N_MAX];
+  double g[N_MAX], d[N_MAX], p[N_MAX], work[12 * N_MAX];
+  unsigned char pinned[N_MAX], wpinned[N_MAX];
+  const sk_soil_law *wsoil[N_MAX];
   sk_ring_problem pb;
+  sk_ring_stats st;
 } ring;
 
 static void ring_init(ring *r, int n, double k1, double k2, double k) {
@@ -28,6 +30,12 @@ static void ring_init(ring *r, int n, double k1, double k2, double k) {
 
 static int solve(ring *r) { return sk_ring_solve(&r->pb, r->d, r->p, r->pinned, r->work, NULL); }
 
+/* The tyre's way: a window round the ground, the tails in closed form. */
+static int solve_window(ring *r) {
+  return sk_ring_solve_window(&r->pb, SK_RING_WINDOW_TOL * r->pb.tol, r->d, r->p, r->pinned,
+                              r->work, r->wpinned, r->wsoil, &r->st);
+}
+
 /* Every condition of §4 (2), to the solver's tolerance. */
 static void assert_kkt(const ring *r) {
   const sk_ring_problem *pb = &r->pb;
@@ -39,6 +47,11 @@ static void assert_kkt(const ring *r) {
                         pb->k * (2 * r->d[i] - r->d[im] - r->d[ip]);
     assert_true(r->p[i] >= 0);
     assert_near(ring_force, r->p[i], pb->tol);             /* (2): p_i is the ring's force */
+    if (pb->soil && pb->soil[i]) {
+      /* a soil in series: d_i >= g_i - D, and the ground pushes with the soil */
+      assert_true(r->d[i] >= r->g[i] - pb->soil[i]->depth - dtol);
+      continue;
+    }
     if (r->g[i] > -INFINITY) assert_true(r->d[i] >= r->g[i] - dtol); /* d_i >= g_i */
     if (r->p[i] > pb->tol) assert_near(r->d[i], r->g[i], dtol);     /* p_i (d_i - g_i) = 0 */
   }
@@ -73,8 +86,17 @@ static void free_stretch_closed_form(void **state) {
     const int e0 = 3, M = n / 6;
     const double g0 = 0.05, g1 = 0.02;
     r.g[e0] = g0, r.g[e0 + M] = g1;
+    ring rw = r;
     assert_int_equal(solve(&r), SKOG_OK);
     assert_kkt(&r);
+    /* The window (k2 = 0: just the two contacts and the stretch between)
+     * with the long stretch filled in as its tails: the same closed form. */
+    assert_int_equal(solve_window(&rw), SKOG_OK);
+    assert_true(rw.st.elements < n); /* a window, not the ring */
+    assert_kkt(&rw);
+    double worst_w = 0;
+    for (int i = 0; i < n; i++) worst_w = fmax(worst_w, fabs(rw.d[i] - r.d[i]));
+    assert_true(worst_w <= 1e-12 * g0);
     assert_true(r.pinned[e0] && r.pinned[e0 + M]);
     const double b = (k1 + 2 * k) / k, rho = 0.5 * (b - sqrt(b * b - 4));
     /* Both stretches: M steps one way, n - M the other. */
@@ -130,6 +152,51 @@ static void kkt_and_warm_starts(void **state) {
       assert_near(a.p[i], b.p[i], dd * (k1 + 4 * k));
     }
   }
+}
+
+/* The tyre's windows against the whole ring, on the random grounds above
+ * (with soils on some): the window's answer meets the conditions on the
+ * whole ring, and is the ring's to 1e-2 tol / k1 in d (its tails' k2
+ * share is below 1e-2 tol, SK_RING_WINDOW_TOL) and that times the
+ * stiffest row in p. Most of them are solved as windows (the rest, where
+ * the window would be most of the ring, as the ring). */
+static void window_equals_ring(void **state) {
+  (void)state;
+  srand(777);
+  const sk_soil_law law = {.K = 2e6, .n = 0.8, .k_u = 4e7, .depth = 0.3, .area = 0.012};
+  int windows = 0, trials = 400;
+  double worst = 0;
+  for (int trial = 0; trial < trials; trial++) {
+    const int n = 16 + rand() % 300;
+    const double k1 = 1e4 + rand() % 300000, k2 = (rand() % 3) * 1e6;
+    const double k = (rand() % 4 == 0 ? 0 : 1) * (0.2 + (rand() % 100) / 20.0) * k1;
+    ring a, b;
+    ring_init(&a, n, k1, k2, k);
+    const sk_soil_law *soil[N_MAX] = {0};
+    if (trial % 3 == 0) a.pb.soil = soil;
+    int span = 1 + rand() % (n / 6 + 1), centre = rand() % n;
+    for (int m = -span; m <= span; m++) {
+      int i = ((centre + m) % n + n) % n;
+      if (rand() % 5 == 0) continue; /* a ray that finds no ground */
+      a.g[i] = 0.06 * cos(m * 3.14159 / (2 * span + 2)) + 0.02 * ((rand() % 100) / 100.0 - 0.5);
+      if (a.pb.soil && rand() % 2) soil[i] = &law;
+    }
+    b = a;
+    assert_int_equal(solve(&a), SKOG_OK);
+    assert_int_equal(solve_window(&b), SKOG_OK);
+    if (b.st.elements < n) windows++;
+    assert_kkt(&b);
+    const double dd = 1e-2 * a.pb.tol / k1;
+    for (int i = 0; i < n; i++) {
+      worst = fmax(worst, fabs(a.d[i] - b.d[i]) / dd);
+      assert_near(a.d[i], b.d[i], dd);
+      assert_near(a.p[i], b.p[i], dd * (k1 + 4 * k) + 1e-12 * a.p[i]);
+      assert_int_equal(a.pinned[i], b.pinned[i]);
+    }
+  }
+  print_message("windows: %d of %d grounds; worst |d_window - d_ring| %.3g of 1e-2 tol / k1\n",
+                windows, trials, worst);
+  assert_true(windows > trials / 2);
 }
 
 /* Summed over the ring the interradial terms cancel: sum p_i = sum f(d_i). */
@@ -211,6 +278,7 @@ int main(void) {
       cmocka_unit_test(independent_springs),   cmocka_unit_test(free_stretch_closed_form),
       cmocka_unit_test(kkt_and_warm_starts),   cmocka_unit_test(interradial_sum_cancels),
       cmocka_unit_test(soil_in_series),        cmocka_unit_test(budget_exhausted),
+      cmocka_unit_test(window_equals_ring),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
