@@ -508,14 +508,15 @@ int sk_ring_contacts(skog_tyre *t) {
     /* In contact: the ground pushes (§4); the others are free, deflected
      * or not, and leave the list. The order stays that of the search. */
     for (int m = 0; m < dr->count; m++) {
-      sk_contact c = cs[m];
-      const int e = j * ne + c.index;
+      sk_contact *c = &cs[m];
+      const int e = j * ne + c->index;
       t->contact_of[e] = -1;
-      if (!(p[c.index] > 0)) continue;
-      c.d = d[c.index];
-      c.p = p[c.index];
-      c.z = c.soil ? c.g - c.d : 0;
-      t->contact[kept] = c;
+      if (!(p[c->index] > 0)) continue;
+      c->d = d[c->index];
+      c->p = p[c->index];
+      c->z = c->soil ? c->g - c->d : 0;
+      /* kept never passes m: the list closes up in place */
+      if (t->contact + kept != c) t->contact[kept] = *c;
       t->contact_of[e] = kept++;
     }
     dr->first = first;

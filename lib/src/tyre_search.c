@@ -121,9 +121,13 @@ int sk_tyre_search(skog_tyre *t, const skog_terrain *terrain, const sk_wheel_fra
       if (!obstacle_near(terrain, lo, hi))
         how = is_grid ? SEARCH_GRID : terrain->kind == SK_TERRAIN_PLANE ? SEARCH_PLANE : how;
     }
-    /* Only a footprint that reaches off the grid needs each tip checked. */
-    const int check_tips = is_grid && !(*flags & SKOG_TYRE_OUTSIDE) &&
-                           (off_grid(terrain, lo[0], lo[1]) || off_grid(terrain, hi[0], hi[1]));
+    /* Only a footprint that reaches off the grid needs each tip checked,
+     * and each hit: a footprint inside it (with a hair for rounding) holds
+     * them all. */
+    const double hair = 1e-9 * (1 + fabs(cj[0]) + fabs(cj[1]));
+    const int inside = is_grid && !off_grid(terrain, lo[0] - hair, lo[1] - hair) &&
+                       !off_grid(terrain, hi[0] + hair, hi[1] + hair);
+    const int check_tips = is_grid && !(*flags & SKOG_TYRE_OUTSIDE) && !inside;
     sk_disc_result *dr = &t->dres[j];
     dr->first = t->ncontact;
     dr->count = 0;
@@ -177,7 +181,7 @@ int sk_tyre_search(skog_tyre *t, const skog_terrain *terrain, const sk_wheel_fra
       if (!(d > 0)) continue;
       double q[3] = {cj[0] + s * ux, cj[1] + s * uy, cj[2] + s * uz};
       if (!is_grid ? terrain->kind == SK_TERRAIN_CALLBACK && off_grid(terrain, q[0], q[1])
-                   : off_grid(terrain, q[0], q[1])) {
+                   : !inside && off_grid(terrain, q[0], q[1])) {
         *flags |= SKOG_TYRE_OUTSIDE;
         if (off_grid_no_contact) continue;
       }

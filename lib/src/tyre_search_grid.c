@@ -288,6 +288,19 @@ SK_HOT void cubic_basis(double t, double B[4], double D[4]) {
   D[0] = -3 * m * m, D[1] = 3 * m * m - 6 * t * m, D[2] = 6 * t * m - 3 * t * t, D[3] = 3 * t * t;
 }
 
+/* The patch of control net c at local (u, v), its height only: what
+ * net_eval below gives as its value, to the bit (the same sums in the
+ * same order). */
+SK_HOT double net_height(const double c[4][4], double u, double v) {
+  const double mu = 1 - u, mv = 1 - v;
+  const double Bu[4] = {mu * mu * mu, 3 * u * mu * mu, 3 * u * u * mu, u * u * u};
+  const double Bv[4] = {mv * mv * mv, 3 * v * mv * mv, 3 * v * v * mv, v * v * v};
+  double z = 0;
+  for (int a = 0; a < 4; a++)
+    z += Bu[a] * (c[a][0] * Bv[0] + c[a][1] * Bv[1] + c[a][2] * Bv[2] + c[a][3] * Bv[3]);
+  return z;
+}
+
 /* The patch of control net c at local (u, v), with its derivatives along
  * u and v (per unit of the local coordinates). */
 SK_HOT double net_eval(const double c[4][4], double u, double v, double *pu, double *pv) {
@@ -346,14 +359,16 @@ static int cell_crossing(const double c[4][4], double ua, double va, double ub, 
   const double tol = (SK_REFINE_TOL + 4.0 * DBL_EPSILON * s_end) / len;
   if ((zb - za) - rise_min < 0) {
     /* gap(tau) = za + (zb - za) tau - P(u(tau), v(tau)), strictly falling. */
+    /* The ends need only the heights; the slopes come from the last
+     * Newton point (or the start, if the ray begins under the ground). */
     double pu, pv;
-    double g0 = za - net_eval(c, ua, va, &pu, &pv);
+    double g0 = za - net_height(c, ua, va);
     if (!(g0 > 0)) {
       *tau = 0;
-      deriv[0] = pu, deriv[1] = pv;
+      net_eval(c, ua, va, &deriv[0], &deriv[1]);
       return 1;
     }
-    double g1 = zb - net_eval(c, ub, vb, &pu, &pv);
+    double g1 = zb - net_height(c, ub, vb);
     if (g1 > 0) return 0;
     double lo = 0, hi = 1, t = g0 / (g0 - g1);
     for (int it = 0; it < 100; it++) {
