@@ -4,6 +4,7 @@
 #   $(BUILD)/tests/test_geo2grid_core  its unit tests (cmocka; in TEST_PROGS)
 #   $(BUILD)/tests/test_geo2grid_bound surfaces that stay with the data
 #   $(BUILD)/tests/test_geo2grid_crg   OpenCRG, text and binary
+#   $(BUILD)/tests/test_geo2grid_tiles tile by tile against the whole survey
 #   $(BUILD)/geo2grid/g2g_synth        surveys of analytic stone fields, and
 #                                      grid errors against them (tests, bench)
 #   $(BUILD)/tracks/track*.grid        the report's P10 tracks (tracks/*.job)
@@ -24,6 +25,7 @@ G2G_BIN     := $(BUILD)/bin/geo2grid
 G2G_TEST    := $(BUILD)/tests/test_geo2grid_core
 G2G_TEST_BOUND := $(BUILD)/tests/test_geo2grid_bound
 G2G_TEST_CRG := $(BUILD)/tests/test_geo2grid_crg
+G2G_TEST_TILES := $(BUILD)/tests/test_geo2grid_tiles
 G2G_SYNTH   := $(G2G_BUILD)/g2g_synth
 # Eigen's headers as system headers: their own warnings are not ours.
 G2G_EIGEN   := $(patsubst -I%,-isystem %,$(or $(shell pkg-config --cflags eigen3 2>/dev/null),-I/usr/include/eigen3))
@@ -56,6 +58,10 @@ $(G2G_TEST_BOUND): $(G2G_BUILD)/tests/test_geo2grid_bound.o $(G2G_BUILD)/tests/s
 	@mkdir -p $(@D)
 	$(CXX) $(LDFLAGS_ALL) -o $@ $(filter %.o,$^) $(G2G_LIBS) -lcmocka
 
+$(G2G_TEST_TILES): $(G2G_BUILD)/tests/test_geo2grid_tiles.o $(G2G_BUILD)/tests/stone_field.o $(G2G_OBJ) $(LIB_A)
+	@mkdir -p $(@D)
+	$(CXX) $(LDFLAGS_ALL) -o $@ $(filter %.o,$^) $(G2G_LIBS) -lcmocka
+
 $(G2G_TEST_CRG): $(G2G_BUILD)/tests/test_geo2grid_crg.o $(G2G_OBJ) $(LIB_A)
 	@mkdir -p $(@D)
 	$(CXX) $(LDFLAGS_ALL) -o $@ $(filter %.o,$^) $(G2G_LIBS) -lcmocka
@@ -83,8 +89,8 @@ $(G2G_BENCH): tests/bench/bench_geo2grid.sh $(G2G_BIN) $(G2G_SYNTH)
 	printf '#!/bin/sh\nexec sh %s %s\n' $(abspath tests/bench/bench_geo2grid.sh) $(abspath $(BUILD)) > $@
 	chmod +x $@
 
-BINS        += $(G2G_BIN) $(G2G_TEST) $(G2G_TEST_BOUND) $(G2G_TEST_CRG) $(G2G_SYNTH) $(G2G_TRACK_GRIDS) $(G2G_BENCH)
-TEST_PROGS  += $(G2G_TEST) $(G2G_TEST_BOUND) $(G2G_TEST_CRG)
+BINS        += $(G2G_BIN) $(G2G_TEST) $(G2G_TEST_BOUND) $(G2G_TEST_CRG) $(G2G_TEST_TILES) $(G2G_SYNTH) $(G2G_TRACK_GRIDS) $(G2G_BENCH)
+TEST_PROGS  += $(G2G_TEST) $(G2G_TEST_BOUND) $(G2G_TEST_CRG) $(G2G_TEST_TILES)
 
 # make install: the tool, and the tracks (grids and the surveys they are
 # made from) into $(SKOG_DATADIR)/tracks.

@@ -368,7 +368,7 @@ static int cmp_xy(const void *pa, const void *pb) {
  * eight directions cannot be on the hull (Akl and Toussaint), so only the
  * few outside it are sorted (Andrew's monotone chain): no copy of the
  * survey, whatever its size. */
-static g2g_point *hull_of(const g2g_mesh *m, size_t *count) {
+g2g_point *g2g_convex_hull(const g2g_mesh *m, size_t *count) {
   static const double dir[8][2] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}};
   size_t ext[8] = {0};
   for (size_t i = 1; i < m->npts; i++)
@@ -421,7 +421,7 @@ static g2g_point *hull_of(const g2g_mesh *m, size_t *count) {
 /* Area and perimeter of the convex hull. */
 static int hull_measure(const g2g_mesh *m, double *area, double *perimeter) {
   size_t k;
-  g2g_point *h = hull_of(m, &k);
+  g2g_point *h = g2g_convex_hull(m, &k);
   if (!h) return -1;
   double a = 0, per = 0;
   for (size_t i = 0; i + 1 < k; i++) {
@@ -442,7 +442,7 @@ static int hull_measure(const g2g_mesh *m, double *area, double *perimeter) {
 static int hull_band(const tiling *w, double width, tri_list *out, char *err, size_t errsize) {
   const g2g_mesh *m = w->m;
   size_t k, n = 0;
-  g2g_point *h = hull_of(m, &k);
+  g2g_point *h = g2g_convex_hull(m, &k);
   unsigned char *in_band = calloc(m->npts ? m->npts : 1, 1);
   if (!h || !in_band) {
     free(h);
@@ -650,4 +650,19 @@ int g2g_delaunay_tiles(g2g_mesh *m, int tiles, g2g_topology *topo, g2g_diag *d) 
 
 int g2g_delaunay(g2g_mesh *m, g2g_diag *d) {
   return g2g_delaunay_tiles(m, -1, NULL, d) < 0 ? -1 : 0;
+}
+
+int g2g_qhull_delaunay(double *xy, size_t n, uint32_t (**tri)[3], size_t *ntri, char *err,
+                       size_t errsize) {
+  tri_list all = {0};
+  int rc = qhull_run(xy, NULL, n, NULL, NULL, &all, err, errsize);
+  if (rc) {
+    free(all.t);
+    *tri = NULL;
+    *ntri = 0;
+    return -1;
+  }
+  *tri = all.t;
+  *ntri = all.n;
+  return 0;
 }

@@ -11,11 +11,7 @@
 
 #include "g2g_interp.h"
 
-typedef struct {
-  double ax, ay, bx, by;
-  uint32_t tri;
-  int edge; /* the edge opposite vertex edge of tri */
-} fill_seg;
+typedef g2g_fill_seg fill_seg;
 
 typedef struct {
   double x0, y0, cs;
@@ -92,6 +88,13 @@ static double seg_dist2(const fill_seg *s, double x, double y, double *t) {
   return dx * dx + dy * dy;
 }
 
+static int seg_before(const fill_seg *p, const fill_seg *q) {
+  if (p->ax != q->ax) return p->ax < q->ax;
+  if (p->ay != q->ay) return p->ay < q->ay;
+  if (p->bx != q->bx) return p->bx < q->bx;
+  return p->by < q->by;
+}
+
 static size_t nearest(const fill_buckets *b, const fill_seg *s, double x, double y, double *t) {
   /* p: the query clamped into the bucket box; any point of the box is at
    * least as far from the query as from p. */
@@ -114,7 +117,10 @@ static size_t nearest(const fill_buckets *b, const fill_seg *s, double x, double
         size_t c = j * b->nx + i;
         for (size_t q = b->start[c]; q < b->start[c + 1]; q++) {
           double tt, d2 = seg_dist2(&s[b->list[q]], x, y, &tt);
-          if (d2 < best) {
+          /* Edges as near (a vertex they share) by their ends, so that the
+           * choice does not depend on the edges' order (see tiled.c). */
+          if (d2 < best * (1 - 1e-12) ||
+              (d2 <= best * (1 + 1e-12) && seg_before(&s[b->list[q]], &s[bk]))) {
             best = d2;
             bk = b->list[q];
             bt = tt;
@@ -126,6 +132,19 @@ static size_t nearest(const fill_buckets *b, const fill_seg *s, double x, double
   return bk;
 }
 
+int g2g_fill_segment(const g2g_mesh *m, const g2g_topology *t, const double *gx, const double *gy,
+                     int method, size_t tri, int c, g2g_fill_seg *s) {
+  const g2g_point *pa = &m->pts[t->tri[tri][(c + 1) % 3]], *pb = &m->pts[t->tri[tri][(c + 2) % 3]];
+  s->ax = pa->x;
+  s->ay = pa->y;
+  s->bx = pb->x;
+  s->by = pb->y;
+  s->edge = c;
+  s->tri_mu = t->tri_mu[tri];
+  for (int k = 0; k < 3; k++) s->vmu[k] = m->pts[t->tri[tri][k]].mu;
+  return g2g_triangle_patch(m, t, gx, gy, method, tri, &s->patch);
+}
+
 int g2g_fill(const g2g_mesh *m, const g2g_topology *t, const double *gx, const double *gy,
              int method, double mu_default, g2g_grid *g, g2g_diag *d) {
   if (!g->outside) return 0;
@@ -134,17 +153,22 @@ int g2g_fill(const g2g_mesh *m, const g2g_topology *t, const double *gx, const d
     for (int c = 0; c < 3; c++) ns += t->nbr[i][c] < 0;
   if (!ns) return g2g_fail(d, "the mesh has no boundary to fill from");
   fill_seg *s = malloc(ns * sizeof *s);
-  fill_buckets b;
-  memset(&b, 0, sizeof b);
-  int rc = -1;
-  if (!s) goto done;
+  if (!s) return g2g_fail(d, "out of memory while filling nodes outside the survey");
   ns = 0;
   for (size_t i = 0; i < t->ntri; i++)
     for (int c = 0; c < 3; c++)
-      if (t->nbr[i][c] < 0) {
-        const g2g_point *pa = &m->pts[t->tri[i][(c + 1) % 3]], *pb = &m->pts[t->tri[i][(c + 2) % 3]];
-        s[ns++] = (fill_seg){pa->x, pa->y, pb->x, pb->y, (uint32_t)i, c};
-      }
+      if (t->nbr[i][c] < 0 && g2g_fill_segment(m, t, gx, gy, method, i, c, &s[ns]) == 0) ns++;
+  int rc = g2g_fill_from(s, ns, mu_default, g, d);
+  free(s);
+  return rc;
+}
+
+int g2g_fill_from(const g2g_fill_seg *s, size_t ns, double mu_default, g2g_grid *g, g2g_diag *d) {
+  if (!g->outside) return 0;
+  if (!ns) return g2g_fail(d, "the mesh has no boundary to fill from");
+  fill_buckets b;
+  memset(&b, 0, sizeof b);
+  int rc = -1;
   if (buckets_build(&b, s, ns)) goto done;
   for (size_t j = 0; j < g->ny; j++)
     for (size_t i = 0; i < g->nx; i++) {
@@ -153,14 +177,12 @@ int g2g_fill(const g2g_mesh *m, const g2g_topology *t, const double *gx, const d
       double x = (double)i * g->dx, y = (double)j * g->dy, uraw;
       const fill_seg *e = &s[nearest(&b, s, x, y, &uraw)];
       double u = uraw < 0 ? 0 : uraw > 1 ? 1 : uraw;
-      g2g_patch p;
-      if (g2g_triangle_patch(m, t, gx, gy, method, e->tri, &p)) continue; /* cannot happen: has area */
       double bc[3];
       bc[e->edge] = 0;
       bc[(e->edge + 1) % 3] = 1 - u;
       bc[(e->edge + 2) % 3] = u;
       double z, zx, zy;
-      g2g_patch_eval(&p, bc, &z, &zx, &zy);
+      g2g_patch_eval(&e->patch, bc, &z, &zx, &zy);
       double ex = e->bx - e->ax, ey = e->by - e->ay, l = hypot(ex, ey);
       double along = 0;
       if (uraw > -1e-9 && uraw < 1 + 1e-9 && l > 0) {
@@ -171,12 +193,11 @@ int g2g_fill(const g2g_mesh *m, const g2g_topology *t, const double *gx, const d
       g->z[k] = z;
       g->dzdx[k] = along * ex;
       g->dzdy[k] = along * ey;
-      g->mu[k] = g2g_triangle_mu(m, t, e->tri, bc, mu_default);
+      g->mu[k] = g2g_mu_rule(e->tri_mu, e->vmu, bc, mu_default);
     }
   rc = 0;
 done:
   if (rc) g2g_fail(d, "out of memory while filling nodes outside the survey");
-  free(s);
   free(b.start);
   free(b.list);
   return rc;

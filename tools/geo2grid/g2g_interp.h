@@ -47,6 +47,14 @@ int g2g_delaunay(g2g_mesh *m, g2g_diag *d);
 typedef struct g2g_topology g2g_topology;
 int g2g_delaunay_tiles(g2g_mesh *m, int tiles, g2g_topology *topo, g2g_diag *d);
 
+/* Delaunay's triangles of n points (xy: x0 y0 x1 y1 ...) from one Qhull
+ * run, malloc'd in *tri; -1 with the message in err on failure. */
+int g2g_qhull_delaunay(double *xy, size_t n, uint32_t (**tri)[3], size_t *ntri, char *err,
+                       size_t errsize);
+/* The convex hull of m's points, counter-clockwise and closed (h[k-1] ==
+ * h[0]), malloc'd; NULL when out of memory. */
+g2g_point *g2g_convex_hull(const g2g_mesh *m, size_t *count);
+
 /* The survey's spacing: the upper quartile of the lengths of m's
  * triangles' edges (-1: out of memory). */
 double g2g_survey_spacing(const g2g_mesh *m);
@@ -82,7 +90,8 @@ int g2g_gradients(const g2g_mesh *m, const g2g_topology *t, const unsigned char 
 /* need[v] = 1 for the vertices of the triangles that can give a node of a
  * grid of nx x ny nodes spaced dx, dy from (0, 0) (their box holds one),
  * and of the triangles on the mesh's boundary (which fill the nodes
- * outside); 0 for the others. */
+ * outside), and for their neighbours (whose gradients bound theirs);
+ * 0 for the others. */
 void g2g_needed_vertices(const g2g_mesh *m, const g2g_topology *t, size_t nx, size_t ny, double dx,
                          double dy, unsigned char *need);
 
@@ -104,6 +113,12 @@ typedef struct {
  * R = zmax - zmin; triangles that cannot are marked linear in t. */
 int g2g_limit_gradients(const g2g_mesh *m, g2g_topology *t, double overshoot, double *gx,
                         double *gy, g2g_limit_stats *st, g2g_diag *d);
+/* The same for the vertices with near[v] != 0 only (a tile's): the
+ * triangles around them give factors, those with three such vertices are
+ * checked and counted; the other vertices' gradients are left wrong. */
+int g2g_limit_gradients_near(const g2g_mesh *m, g2g_topology *t, double overshoot, double *gx,
+                             double *gy, const unsigned char *near, g2g_limit_stats *st,
+                             g2g_diag *d);
 
 /* One triangle's interpolant, ready to evaluate. */
 typedef struct {
@@ -130,6 +145,16 @@ int g2g_triangle_patch(const g2g_mesh *m, const g2g_topology *t, const double *g
 /* Friction at barycentric b of triangle tri (the rule of g2g_rasterize). */
 double g2g_triangle_mu(const g2g_mesh *m, const g2g_topology *t, size_t tri, const double b[3],
                        double mu_default);
+/* The rule itself: the triangle's own tri_mu if >= 0, else that of the
+ * vertex with the largest b among those with vmu >= 0, else mu_default. */
+double g2g_mu_rule(double tri_mu, const double vmu[3], const double b[3], double mu_default);
+
+/* A node held by two triangles (on the edge or the vertex they share)
+ * goes to the one whose vertices, each ordered by x then y and compared
+ * in that order, come first: a rule of the geometry alone, so that the
+ * tiles and the whole survey agree whatever the order of the triangles.
+ * 1 if triangle (a0, a1, a2) comes before (b0, b1, b2). */
+int g2g_triangle_before(const g2g_point *const a[3], const g2g_point *const b[3]);
 
 /* The grid, in local coordinates: node (i, j) at (i*dx, j*dy), element
  * j*nx + i of each layer. */
@@ -137,7 +162,8 @@ typedef struct {
   size_t nx, ny;
   double dx, dy;
   double *z, *dzdx, *dzdy, *mu;
-  int32_t *owner;    /* triangle that gave the node, -1: outside the mesh */
+  int32_t *owner;    /* triangle that gave the node (tile by tile: the tile),
+                      * -1: outside the mesh */
   size_t outside;    /* nodes outside the mesh */
 } g2g_grid;
 
@@ -160,6 +186,22 @@ int g2g_rasterize(const g2g_mesh *m, const g2g_topology *t, const double *gx, co
  * along-edge part of the boundary gradient, or 0 in a corner's wedge). */
 int g2g_fill(const g2g_mesh *m, const g2g_topology *t, const double *gx, const double *gy,
              int method, double mu_default, g2g_grid *g, g2g_diag *d);
+
+/* One edge of the boundary with what the fill needs of its triangle, so
+ * that the tiles can hand their part of the boundary over and free the
+ * rest. */
+typedef struct {
+  double ax, ay, bx, by; /* the edge, from vertex (edge + 1) % 3 to (edge + 2) % 3 */
+  int edge;              /* the vertex of the triangle opposite it */
+  g2g_patch patch;       /* the triangle's surface */
+  double tri_mu, vmu[3]; /* friction: the triangle's, its vertices' */
+} g2g_fill_seg;
+
+/* Edge c of triangle tri as a boundary segment. -1 if it has no area. */
+int g2g_fill_segment(const g2g_mesh *m, const g2g_topology *t, const double *gx, const double *gy,
+                     int method, size_t tri, int c, g2g_fill_seg *s);
+/* g2g_fill from the segments. */
+int g2g_fill_from(const g2g_fill_seg *s, size_t ns, double mu_default, g2g_grid *g, g2g_diag *d);
 
 /* The report's smoothing (Fig. 32), passes times: each node's weight
  * 1 - eps and each of its 3, 5 or 8 neighbours' 1 + eps, normalised so

@@ -43,6 +43,9 @@ typedef struct {
   double smooth_eps;  /* > 0: the report's smoothing */
   int smooth_passes;
   int delaunay;       /* triangulate mesh inputs anew */
+  int tiles;          /* scattered surveys: 0 tile by tile from G2G_TILES_FROM
+                       * points (tiled.c), 1 always, -1 never (the whole
+                       * triangulation is kept, as --adams needs) */
   g2g_frame frame;
   g2g_progress_fn progress; /* (user, fraction of the stage); stage names below */
   void (*stage)(void *user, const char *name);
@@ -62,6 +65,9 @@ typedef struct {
   size_t long_dropped; /* Delaunay triangles longer than max_edge */
   double overshoot;    /* the Clough-Tocher surface's bound, and what it took */
   g2g_limit_stats limits;
+  size_t tiles, tile_runs; /* tile by tile: tiles and Qhull runs (0: the whole
+                            * survey at once; mesh and topo then hold no triangles) */
+  size_t tiled_triangles;
 } g2g_result;
 
 /* Runs it all. survey: points (and triangles of mesh inputs) in survey

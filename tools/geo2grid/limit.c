@@ -100,6 +100,17 @@ static void triangle_setup(const g2g_mesh *m, const g2g_topology *t, const doubl
 
 int g2g_limit_gradients(const g2g_mesh *m, g2g_topology *t, double overshoot, double *gx,
                         double *gy, g2g_limit_stats *st, g2g_diag *d) {
+  return g2g_limit_gradients_near(m, t, overshoot, gx, gy, NULL, st, d);
+}
+
+/* near[] of triangle tri's vertices: how many are marked (3 when near is NULL). */
+static int marked(const unsigned char *near, const uint32_t tri[3]) {
+  return near ? (near[tri[0]] != 0) + (near[tri[1]] != 0) + (near[tri[2]] != 0) : 3;
+}
+
+int g2g_limit_gradients_near(const g2g_mesh *m, g2g_topology *t, double overshoot, double *gx,
+                             double *gy, const unsigned char *near, g2g_limit_stats *st,
+                             g2g_diag *d) {
   memset(st, 0, sizeof *st);
   size_t nt = t->ntri;
   double *scale = malloc((m->npts ? m->npts : 1) * sizeof *scale);
@@ -112,6 +123,7 @@ int g2g_limit_gradients(const g2g_mesh *m, g2g_topology *t, double overshoot, do
   for (size_t k = 0; k < m->npts; k++) scale[k] = 1;
   /* Every factor from the gradients as fitted, then applied at once. */
   for (size_t i = 0; i < nt; i++) {
+    if (!marked(near, t->tri[i])) continue;
     double v[3][2], f[3], g[3][2], lo, hi, tol;
     triangle_setup(m, t, gx, gy, overshoot, i, v, f, g, &lo, &hi, &tol);
     double s = triangle_factor(v, f, g, lo, hi, tol);
@@ -125,10 +137,11 @@ int g2g_limit_gradients(const g2g_mesh *m, g2g_topology *t, double overshoot, do
     gx[k] *= scale[k];
     gy[k] *= scale[k];
   }
-  for (size_t k = 0; k < m->npts; k++) st->vertices += scale[k] < 1;
+  for (size_t k = 0; k < m->npts; k++) st->vertices += scale[k] < 1 && (!near || near[k]);
   /* Every cubic triangle checked with the gradients as they now are. */
   for (size_t i = 0; i < nt; i++) {
     const uint32_t *tri = t->tri[i];
+    if (marked(near, tri) < 3) continue;
     if (linear[i]) {
       st->linear++;
       continue;

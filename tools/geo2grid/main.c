@@ -552,6 +552,7 @@ int main(int argc, char **argv) {
   c.opt.progress = g2g_progress_update;
   c.opt.stage = g2g_progress_stage;
   c.opt.user = &progress;
+  if (c.adams) c.opt.tiles = -1; /* the whole triangulation is written */
   int ran = g2g_run(&survey, &c.opt, &r, &d);
   g2g_progress_done(&progress);
   if (ran) goto done;

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "g2g_pipeline.h"
+#include "g2g_tiled.h"
 #include "skog/version.h"
 
 /* Points closer than this in plan are one point (far below any survey's
@@ -74,6 +75,62 @@ static int drop_long(g2g_mesh *m, const g2g_options *o, g2g_result *r, g2g_diag 
   return 0;
 }
 
+static int outside_refused(const g2g_options *o, const g2g_result *r, g2g_diag *d) {
+  if (!r->grid.outside || o->outside != G2G_OUTSIDE_REFUSE) return 0;
+  return g2g_fail(d,
+                  "%zu of %zu grid nodes lie outside the surveyed area; --crop inside "
+                  "it, or --outside nearest to fill them",
+                  r->grid.outside, r->grid.nx * r->grid.ny);
+}
+
+static int finish(const g2g_options *o, g2g_result *r, g2g_diag *d) {
+  if (o->smooth_eps > 0 && o->smooth_passes > 0 &&
+      g2g_smooth(&r->grid, o->smooth_eps, o->smooth_passes, d))
+    return -1;
+  stage(o, "done");
+  return 0;
+}
+
+/* A large scattered survey tile by tile (tiled.c): the same grid, with
+ * memory for the points, the grid and a tile at a time. */
+static int run_tiled(g2g_mesh *m, const g2g_options *o, g2g_result *r, size_t nx, size_t ny,
+                     g2g_diag *d) {
+  r->triangulated = 1;
+  m->ntri = 0;
+  r->method = o->method == G2G_AUTO ? G2G_CLOUGH_TOCHER : o->method;
+  double overshoot = INFINITY;
+  if (r->method == G2G_CLOUGH_TOCHER) {
+    r->overshoot = o->overshoot > 0 ? o->overshoot : o->overshoot < 0 ? 0 : G2G_OVERSHOOT;
+    overshoot = r->overshoot;
+  }
+  if (g2g_grid_alloc(&r->grid, nx, ny, o->cell, o->cell, d)) return -1;
+  stage(o, "triangulating (Qhull) and interpolating, tile by tile");
+  g2g_tiled_result tr;
+  int rc = g2g_tiled(m, o, r->method, overshoot, &r->grid, &tr, d);
+  if (!rc) {
+    r->tiles = tr.tiles;
+    r->tile_runs = tr.runs;
+    r->tiled_triangles = tr.triangles;
+    r->long_dropped = tr.long_dropped;
+    r->spacing = tr.spacing;
+    r->max_edge = tr.max_edge;
+    r->limits = tr.limits;
+    if (tr.uncertain)
+      g2g_warn(d, "%zu of %zu tiles were taken as their widest run left them, not certified "
+               "against the whole survey's triangulation", tr.uncertain, tr.tiles);
+    if (!tr.triangles)
+      rc = g2g_fail(d, r->max_edge > 0 ? "every triangle has an edge longer than --max-edge %g m"
+                                       : "no triangle has a plan area (%g)", r->max_edge);
+  }
+  if (!rc) rc = outside_refused(o, r, d);
+  if (!rc && r->grid.outside) {
+    stage(o, "filling nodes outside the survey");
+    rc = g2g_fill_from(tr.segs, tr.nsegs, o->mu_default, &r->grid, d);
+  }
+  g2g_tiled_result_free(&tr);
+  return rc ? -1 : finish(o, r, d);
+}
+
 int g2g_run(g2g_mesh *survey, const g2g_options *o, g2g_result *r, g2g_diag *d) {
   memset(r, 0, sizeof *r);
   r->mesh = *survey;
@@ -118,6 +175,9 @@ int g2g_run(g2g_mesh *survey, const g2g_options *o, g2g_result *r, g2g_diag *d) 
   if (dup)
     g2g_warn(d, "%zu points at the plan position of an earlier point were merged into it (the first kept)",
              dup);
+  if ((m->ntri == 0 || o->delaunay) &&
+      (o->tiles > 0 || (o->tiles == 0 && m->npts >= G2G_TILES_FROM)))
+    return run_tiled(m, o, r, nx, ny, d);
   if (g2g_spatial_sort(m)) return g2g_fail(d, "out of memory");
   r->triangulated = m->ntri == 0 || o->delaunay;
   if (r->triangulated) {
@@ -159,20 +219,12 @@ int g2g_run(g2g_mesh *survey, const g2g_options *o, g2g_result *r, g2g_diag *d) 
   if (g2g_rasterize(m, &r->topo, r->gx, r->gy, r->method, o->mu_default, &r->grid, o->progress,
                     o->user, d))
     return -1;
+  if (outside_refused(o, r, d)) return -1;
   if (r->grid.outside) {
-    if (o->outside == G2G_OUTSIDE_REFUSE)
-      return g2g_fail(d,
-                      "%zu of %zu grid nodes lie outside the surveyed area; --crop inside "
-                      "it, or --outside nearest to fill them",
-                      r->grid.outside, nx * ny);
     stage(o, "filling nodes outside the survey");
     if (g2g_fill(m, &r->topo, r->gx, r->gy, r->method, o->mu_default, &r->grid, d)) return -1;
   }
-  if (o->smooth_eps > 0 && o->smooth_passes > 0 &&
-      g2g_smooth(&r->grid, o->smooth_eps, o->smooth_passes, d))
-    return -1;
-  stage(o, "done");
-  return 0;
+  return finish(o, r, d);
 }
 
 char *g2g_provenance(const g2g_result *r, const g2g_options *o, const char *inputs,
@@ -184,21 +236,27 @@ char *g2g_provenance(const g2g_result *r, const g2g_options *o, const char *inpu
     snprintf(method, sizeof method,
              "Clough-Tocher (C1 cubic; vertex gradients by least squares), within %g of each "
              "triangle's height range beyond it; gradients limited at %zu vertices (%zu "
-             "triangles), %zu slivers linear",
-             r->overshoot, r->limits.vertices, r->limits.limited, r->limits.linear);
+             "triangles), %zu slivers linear%s",
+             r->overshoot, r->limits.vertices, r->limits.limited, r->limits.linear,
+             r->tiles ? " (counted near the nodes, tile by tile)" : "");
   else
     snprintf(method, sizeof method, "linear on triangles%s",
              o->method == G2G_AUTO ? " (a mesh's own facets: the default)" : "");
   char tris[256];
   if (!r->triangulated)
     snprintf(tris, sizeof tris, "the input's own");
-  else if (r->max_edge > 0)
-    snprintf(tris, sizeof tris,
-             "Delaunay, Qhull; %zu with an edge over %.6g m dropped (%s; survey spacing %.6g m)",
-             r->long_dropped, r->max_edge, o->max_edge > 0 ? "--max-edge" : "the default, "
-             G2G_STR(G2G_MAX_EDGE_SPACINGS) " spacings", r->spacing);
-  else
-    snprintf(tris, sizeof tris, "Delaunay, Qhull; no edge limit");
+  else {
+    char how[96] = "Delaunay, Qhull";
+    if (r->tiles)
+      snprintf(how, sizeof how, "Delaunay, Qhull, tile by tile: %zu tiles in %zu runs", r->tiles,
+               r->tile_runs);
+    if (r->max_edge > 0)
+      snprintf(tris, sizeof tris, "%s; %zu with an edge over %.6g m dropped (%s; survey spacing %.6g m)",
+               how, r->long_dropped, r->max_edge, o->max_edge > 0 ? "--max-edge" : "the default, "
+               G2G_STR(G2G_MAX_EDGE_SPACINGS) " spacings", r->spacing);
+    else
+      snprintf(tris, sizeof tris, "%s; no edge limit", how);
+  }
   char smooth[96] = "none";
   if (o->smooth_eps > 0 && o->smooth_passes > 0)
     snprintf(smooth, sizeof smooth, "epsilon %g, %d pass%s (report Fig. 32, normalised)",
@@ -215,15 +273,15 @@ char *g2g_provenance(const g2g_result *r, const g2g_options *o, const char *inpu
       "smoothing: %s\n"
       "friction: default %g%s%s\n";
   const char *out_rule = r->grid.outside ? ", filled from the nearest boundary point" : "";
-  size_t used = r->mesh.npts;
-  int n = snprintf(NULL, 0, fmt, inputs, r->points_in, r->duplicates, used, r->topo.ntri,
+  size_t used = r->mesh.npts, ntri = r->tiles ? r->tiled_triangles : r->topo.ntri;
+  int n = snprintf(NULL, 0, fmt, inputs, r->points_in, r->duplicates, used, ntri,
                    tris, method, frame,
                    r->grid.nx, r->grid.ny, o->cell, r->x0, r->y0, r->grid.outside, out_rule, smooth,
                    o->mu_default, *codes ? "; point codes " : "", codes);
   if (n < 0) return NULL;
   char *s = malloc((size_t)n + 1);
   if (s)
-    snprintf(s, (size_t)n + 1, fmt, inputs, r->points_in, r->duplicates, used, r->topo.ntri,
+    snprintf(s, (size_t)n + 1, fmt, inputs, r->points_in, r->duplicates, used, ntri,
              tris, method, frame, r->grid.nx,
              r->grid.ny, o->cell, r->x0, r->y0, r->grid.outside, out_rule, smooth, o->mu_default,
              *codes ? "; point codes " : "", codes);

@@ -4,7 +4,8 @@
  * node tested by the few triangles whose boxes hold it, so the work is
  * linear in triangles plus nodes (a million points onto a 2 cm grid of a
  * 25 m x 5 m track in a fraction of a second). A node on an edge shared by
- * two triangles takes the first; the interpolant is continuous there. */
+ * two triangles goes by g2g_triangle_before; the interpolant is
+ * continuous there (its slope too, but for a linear one). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -66,18 +67,22 @@ int g2g_triangle_patch(const g2g_mesh *m, const g2g_topology *t, const double *g
   return g2g_patch_init(p, v, f, g, cubic);
 }
 
+double g2g_mu_rule(double tri_mu, const double vmu[3], const double b[3], double mu_default) {
+  if (tri_mu >= 0) return tri_mu;
+  double best = -1, mu = mu_default;
+  for (int c = 0; c < 3; c++)
+    if (vmu[c] >= 0 && b[c] > best) {
+      best = b[c];
+      mu = vmu[c];
+    }
+  return mu;
+}
+
 double g2g_triangle_mu(const g2g_mesh *m, const g2g_topology *t, size_t tri, const double b[3],
                        double mu_default) {
-  if (t->tri_mu[tri] >= 0) return t->tri_mu[tri];
-  double best = -1, mu = mu_default;
-  for (int c = 0; c < 3; c++) {
-    double vm = m->pts[t->tri[tri][c]].mu;
-    if (vm >= 0 && b[c] > best) {
-      best = b[c];
-      mu = vm;
-    }
-  }
-  return mu;
+  double vmu[3];
+  for (int c = 0; c < 3; c++) vmu[c] = m->pts[t->tri[tri][c]].mu;
+  return g2g_mu_rule(t->tri_mu[tri], vmu, b, mu_default);
 }
 
 /* The node index range [*i0, *i1] x [*j0, *j1] in triangle tri's box;
@@ -103,6 +108,42 @@ static int node_range(const g2g_mesh *m, const uint32_t tri[3], size_t nx, size_
   return 1;
 }
 
+static int point_before(const g2g_point *p, const g2g_point *q) {
+  return p->x < q->x || (p->x == q->x && p->y < q->y);
+}
+
+static void sort3(const g2g_point *const in[3], const g2g_point *out[3]) {
+  out[0] = in[0];
+  out[1] = in[1];
+  out[2] = in[2];
+  for (int i = 1; i < 3; i++)
+    for (int j = i; j > 0 && point_before(out[j], out[j - 1]); j--) {
+      const g2g_point *t = out[j];
+      out[j] = out[j - 1];
+      out[j - 1] = t;
+    }
+}
+
+int g2g_triangle_before(const g2g_point *const a[3], const g2g_point *const b[3]) {
+  const g2g_point *sa[3], *sb[3];
+  sort3(a, sa);
+  sort3(b, sb);
+  for (int k = 0; k < 3; k++) {
+    if (point_before(sa[k], sb[k])) return 1;
+    if (point_before(sb[k], sa[k])) return 0;
+  }
+  return 0;
+}
+
+static int tri_before(const g2g_mesh *m, const g2g_topology *t, size_t i, size_t j) {
+  const g2g_point *a[3], *b[3];
+  for (int c = 0; c < 3; c++) {
+    a[c] = &m->pts[t->tri[i][c]];
+    b[c] = &m->pts[t->tri[j][c]];
+  }
+  return g2g_triangle_before(a, b);
+}
+
 void g2g_needed_vertices(const g2g_mesh *m, const g2g_topology *t, size_t nx, size_t ny, double dx,
                          double dy, unsigned char *need) {
   memset(need, 0, m->npts);
@@ -112,6 +153,12 @@ void g2g_needed_vertices(const g2g_mesh *m, const g2g_topology *t, size_t nx, si
     if (boundary || node_range(m, t->tri[i], nx, ny, dx, dy, &i0, &i1, &j0, &j1))
       for (int c = 0; c < 3; c++) need[t->tri[i][c]] = 1;
   }
+  /* And their neighbours, whose gradients bound theirs (limit.c). */
+  for (size_t v = 0; v < m->npts; v++)
+    if (need[v] == 1)
+      for (size_t s = t->vt_start[v]; s < t->vt_start[v + 1]; s++)
+        for (int c = 0; c < 3; c++)
+          if (!need[t->tri[t->vt_list[s]][c]]) need[t->tri[t->vt_list[s]][c]] = 2;
 }
 
 int g2g_rasterize(const g2g_mesh *m, const g2g_topology *t, const double *gx, const double *gy,
@@ -129,7 +176,8 @@ int g2g_rasterize(const g2g_mesh *m, const g2g_topology *t, const double *gx, co
       double y = (double)j * g->dy;
       for (size_t ii = i0; ii <= i1; ii++) {
         size_t k = j * nx + ii;
-        if (g->owner[k] >= 0) continue;
+        /* Taken: only a node on the edge or vertex of both may change hands. */
+        if (g->owner[k] >= 0 && !tri_before(m, t, i, (size_t)g->owner[k])) continue;
         if (!ready) {
           if (g2g_triangle_patch(m, t, gx, gy, method, i, &patch)) goto next_triangle;
           ready = 1;
