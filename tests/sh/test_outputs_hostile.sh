@@ -192,4 +192,22 @@ for sig in INT TERM; do
   [ ! -e "$d/g.grid" ] || fail "an interrupted geo2grid left g.grid"
 done
 
+# --- geo2grid interrupted while the library saves the grid: no temporary
+# The signals are held then, but only in the thread that holds them; a
+# library's thread (OpenBLAS, through GDAL) took the signal and ended the
+# process with the library's NAME.tmp.PID.0 left (1 run in 20 of the case
+# above). A grid of 1001 x 1001 nodes (32 MB) keeps the save going while
+# the signal is sent as soon as the library's temporary appears.
+echo "- geo2grid interrupted while the library saves the grid: no temporary left"
+for sig in INT TERM INT TERM; do
+  "$g2g" --quiet "$d/s.xyz" --cell 0.004 -o "$d/g.grid" 2>/dev/null &
+  pid=$!
+  while kill -0 $pid 2>/dev/null && [ -z "$(ls -a "$d" | grep '\.tmp\.[0-9]' || true)" ]; do :; done
+  kill -$sig $pid 2>/dev/null || true
+  set +e
+  wait $pid
+  set -e
+  no_temporaries
+done
+
 echo "ok: outputs against device nodes, FIFOs, links, folders, aliases, a full disk, signals"

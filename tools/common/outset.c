@@ -4,7 +4,9 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <limits.h>
+#include <pthread.h>
 #include <signal.h>
+#include <stdatomic.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -60,12 +62,31 @@ static void remove_all(void) {
     if (set[i].kind != FREE) unlink(set[i].tmp), set[i].kind = FREE;
 }
 
+/* While held, a signal is only noted: sigprocmask blocks it in the
+ * calling thread alone, and a library's thread (OpenBLAS starts one from
+ * its constructor, before main, in every tool that links GDAL) would take
+ * it and end the process in the middle of the library's save, its
+ * temporary left behind. The handler, in whatever thread it runs, notes
+ * the signal first and then looks whether it is held; release looks at
+ * the note after ending the hold, so that a signal is never lost between
+ * the two. Lock-free atomics are async-signal-safe. */
+static atomic_int held, pending;
+
 /* unlink is async-signal-safe; the set is never resized, only marked. */
-static void on_signal(int sig) {
+static void end_by(int sig) {
   for (int i = 0; i < OUTSET_MAX; i++)
     if (set[i].kind != FREE) unlink(set[i].tmp);
   signal(sig, SIG_DFL);
+  sigset_t s;
+  sigemptyset(&s);
+  sigaddset(&s, sig);
+  pthread_sigmask(SIG_UNBLOCK, &s, NULL);
   raise(sig);
+}
+
+static void on_signal(int sig) {
+  atomic_store(&pending, sig);
+  if (!atomic_load(&held)) end_by(sig);
 }
 
 void outset_cleanup_on_signals(void) {
@@ -83,11 +104,20 @@ static void mask_signals(int how) {
   sigset_t s;
   sigemptyset(&s);
   sigaddset(&s, SIGINT), sigaddset(&s, SIGTERM), sigaddset(&s, SIGHUP), sigaddset(&s, SIGPIPE);
-  sigprocmask(how, &s, NULL);
+  pthread_sigmask(how, &s, NULL);
 }
 
-void outset_hold_signals(void) { mask_signals(SIG_BLOCK); }
-void outset_release_signals(void) { mask_signals(SIG_UNBLOCK); }
+void outset_hold_signals(void) {
+  atomic_store(&held, 1);
+  mask_signals(SIG_BLOCK);
+}
+
+void outset_release_signals(void) {
+  atomic_store(&held, 0);
+  int sig = atomic_load(&pending);
+  if (sig) end_by(sig);
+  mask_signals(SIG_UNBLOCK); /* one blocked here arrives now */
+}
 
 static entry *free_entry(void) {
   static int registered;
