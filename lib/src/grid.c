@@ -96,16 +96,16 @@ void sk_grid_derive(sk_grid *g, int derive_slopes) {
     }
 }
 
-static int check_layer(const double *v, size_t n, const char *layer, double limit,
+static int check_layer(const double *v, size_t n, size_t nx, const char *layer, double limit,
                        int nonnegative, const char *name, skog_error *err) {
   for (size_t k = 0; k < n; k++) {
     if (!sk_within(v[k], limit))
       return sk_fail(err, isfinite(v[k]) ? SKOG_ERANGE : SKOG_EINVAL,
-                     "%sgrid layer %s: node %zu is %g, expected a finite value within +-%g", name,
-                     layer, k, v[k], limit);
+                     "%sgrid layer %s: node %zu (i %zu, j %zu) is %g, expected a finite value within %g..%g",
+                     name, layer, k, k % nx, k / nx, v[k], nonnegative ? 0 : -limit, limit);
     if (nonnegative && v[k] < 0)
-      return sk_fail(err, SKOG_ERANGE, "%sgrid layer %s: node %zu is negative (%g)", name, layer,
-                     k, v[k]);
+      return sk_fail(err, SKOG_ERANGE, "%sgrid layer %s: node %zu (i %zu, j %zu) is negative (%g)", name,
+                     layer, k, k % nx, k / nx, v[k]);
   }
   return SKOG_OK;
 }
@@ -119,17 +119,17 @@ int sk_grid_check(const sk_grid *g, const char *name, skog_error *err) {
   if (!(sk_within(g->x0, SK_GRID_MAX_COORD) && sk_within(g->y0, SK_GRID_MAX_COORD) &&
         sk_within(x1, SK_GRID_MAX_COORD) && sk_within(y1, SK_GRID_MAX_COORD)))
     return sk_fail(err, SKOG_ERANGE,
-                   "%sgrid extent x %g..%g, y %g..%g: expected within +-%g m", name, g->x0, x1,
-                   g->y0, y1, SK_GRID_MAX_COORD);
+                   "%sgrid extent x %.12g..%.12g, y %.12g..%.12g m: expected within %g..%g m", name,
+                   g->x0, x1, g->y0, y1, -SK_GRID_MAX_COORD, SK_GRID_MAX_COORD);
   if (!(sk_within(g->mu_default, SK_GRID_MAX_MU) && g->mu_default >= 0))
     return sk_fail(err, SKOG_ERANGE, "%sgrid mu_default %g: expected within 0..%g", name,
                    g->mu_default, SK_GRID_MAX_MU);
   size_t n = g->nx * g->ny;
-  int rc = check_layer(g->z, n, "z", SK_GRID_MAX_HEIGHT, 0, name, err);
-  if (rc == SKOG_OK) rc = check_layer(g->dzdx, n, "dzdx", SK_GRID_MAX_SLOPE, 0, name, err);
-  if (rc == SKOG_OK) rc = check_layer(g->dzdy, n, "dzdy", SK_GRID_MAX_SLOPE, 0, name, err);
-  if (rc == SKOG_OK) rc = check_layer(g->mu, n, "mu", SK_GRID_MAX_MU, 1, name, err);
-  if (rc == SKOG_OK) rc = check_layer(g->d2zdxdy, n, "d2zdxdy", SK_GRID_MAX_CROSS, 0, name, err);
+  int rc = check_layer(g->z, n, g->nx, "z", SK_GRID_MAX_HEIGHT, 0, name, err);
+  if (rc == SKOG_OK) rc = check_layer(g->dzdx, n, g->nx, "dzdx", SK_GRID_MAX_SLOPE, 0, name, err);
+  if (rc == SKOG_OK) rc = check_layer(g->dzdy, n, g->nx, "dzdy", SK_GRID_MAX_SLOPE, 0, name, err);
+  if (rc == SKOG_OK) rc = check_layer(g->mu, n, g->nx, "mu", SK_GRID_MAX_MU, 1, name, err);
+  if (rc == SKOG_OK) rc = check_layer(g->d2zdxdy, n, g->nx, "d2zdxdy", SK_GRID_MAX_CROSS, 0, name, err);
   return rc;
 }
 
@@ -185,7 +185,7 @@ int skog_terrain_create_grid(const skog_grid_desc *desc_in, skog_terrain **out,
     for (size_t k = 0; k < n; k++) g->mu[k] = d.mu_default;
   /* Heights first, so that a NaN is named before it spoils the slopes
    * derived from it; then everything, derived layers included. */
-  rc = check_layer(g->z, n, "z", SK_GRID_MAX_HEIGHT, 0, "", err);
+  rc = check_layer(g->z, n, g->nx, "z", SK_GRID_MAX_HEIGHT, 0, "", err);
   if (rc == SKOG_OK) {
     sk_grid_derive(g, derive_slopes);
     rc = sk_grid_check(g, "", err);

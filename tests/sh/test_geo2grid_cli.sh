@@ -31,6 +31,13 @@ set -e
 check "unknown option: exit 2" [ $rc -eq 2 ]
 check "unknown option: named" grep -q "unknown option --bogus" "$t/err"
 set +e
+printf '0 0 0\n1 0 0\n0 1 1\n' >"$t/ok.xyz"
+"$g2g" --mu 1e308 "$t/ok.xyz" -o "$t/x.grid" 2>"$t/err"; rc=$?
+set -e
+check "--mu beyond the grid's limit: exit 2 ($rc)" [ $rc -eq 2 ]
+check "--mu beyond the grid's limit: named at the option ($(cat "$t/err"))" \
+  grep -qx "geo2grid: --mu: 1e308 is outside 0..100 (the grid's limit)" "$t/err"
+set +e
 "$g2g" "$t/missing.xyz" -o "$t/x.grid" 2>"$t/err"; rc=$?
 set -e
 check "missing input: exit 1" [ $rc -eq 1 ]

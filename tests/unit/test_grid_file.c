@@ -734,6 +734,27 @@ static void only_valid_grids_are_saved(void **state) {
   free(path);
 }
 
+/* Messages a user can read: an extent beyond the limit in full digits (at
+ * %g both ends and the limit printed as 1e+09), a bad node with its column
+ * and row. */
+static void limits_are_named_readably(void **state) {
+  (void)state;
+  double z[6] = {0, 0, 0, 0, 0, 0};
+  skog_grid_desc d = SKOG_GRID_DESC_INIT;
+  d.nx = 3, d.ny = 2, d.dx = d.dy = 1, d.z = z;
+  d.x0 = 999999999, d.y0 = 0;
+  skog_terrain *t = NULL;
+  skog_error err;
+  assert_int_equal(skog_terrain_create_grid(&d, &t, &err), SKOG_ERANGE);
+  assert_non_null(strstr(err.message, "x 999999999..1000000001"));
+  assert_non_null(strstr(err.message, "within -1e+09..1e+09 m"));
+  d.x0 = 0;
+  z[4] = 1e308;
+  assert_int_equal(skog_terrain_create_grid(&d, &t, &err), SKOG_ERANGE);
+  assert_non_null(strstr(err.message, "layer z: node 4 (i 1, j 1) is 1e+308"));
+  assert_null(t);
+}
+
 /* --- the fuzz seeds ----------------------------------------------------------- */
 
 static int write_corpus(const char *dir) {
@@ -815,6 +836,7 @@ int main(int argc, char **argv) {
       cmocka_unit_test_setup_teardown(save_replaces_atomically_and_leaves_no_temp_file,
                                       make_scratch, remove_scratch),
       cmocka_unit_test_setup_teardown(only_valid_grids_are_saved, make_scratch, remove_scratch),
+      cmocka_unit_test(limits_are_named_readably),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -16,6 +16,7 @@ static int add(g2g_codes *c, const char *code, size_t cn, const char *mu, size_t
   if (g2g_parse_number(mu, mn, &v) || v < 0)
     return g2g_fail(d, "%s: mu: %s is not a friction value (a number >= 0)", where,
                     g2g_quote(q, sizeof q, mu, mn));
+  if (g2g_check_mu(d, where, 0, v)) return -1;
   for (size_t k = 0; k < c->n; k++)
     if (strlen(c->list[k].code) == cn && memcmp(c->list[k].code, code, cn) == 0) {
       c->list[k].mu = v; /* the later one wins, like a later option */

@@ -58,6 +58,19 @@ void g2g_mesh_free(g2g_mesh *m);
 int g2g_mesh_add_point(g2g_mesh *m, double x, double y, double z, double mu);
 int g2g_mesh_add_tri(g2g_mesh *m, uint32_t a, uint32_t b, uint32_t c, double mu);
 
+/* The library's limits of a grid (a grid beyond them is refused when it
+ * is built, too late to say where the value came from): metres from the
+ * origin of x and y, height, friction. */
+#define G2G_MAX_COORD 1e9
+#define G2G_MAX_HEIGHT 1e6
+#define G2G_MAX_MU 100.0
+/* A point against those limits, at reading: 0, or -1 and d's error
+ * "WHERE: x 1000000004 is outside -1e+09..1e+09 m (the grid's limit)",
+ * WHERE being name:line, or name alone when line is 0. mu < 0: none. */
+int g2g_check_point(g2g_diag *d, const char *name, size_t line, double x, double y, double z, double mu);
+/* A friction value: 0, or -1 and "WHERE: mu: ..." as above. */
+int g2g_check_mu(g2g_diag *d, const char *name, size_t line, double mu);
+
 /* The whole file in memory, NUL-terminated (len excludes the NUL). */
 int g2g_read_file(const char *path, char **data, size_t *len, g2g_diag *d);
 

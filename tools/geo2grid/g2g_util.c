@@ -74,6 +74,33 @@ int g2g_mesh_add_point(g2g_mesh *m, double x, double y, double z, double mu) {
   return 0;
 }
 
+/* "name:line" or "name" */
+static const char *where(char *buf, size_t cap, const char *name, size_t line) {
+  if (line) snprintf(buf, cap, "%s:%zu", name, line);
+  else snprintf(buf, cap, "%s", name);
+  return buf;
+}
+
+/* Twelve digits, so that a value just outside a limit never prints as it. */
+static int outside(g2g_diag *d, const char *name, size_t line, const char *field, double v, double lo, double hi,
+                   const char *unit) {
+  char w[512];
+  return g2g_fail(d, "%s: %s %.12g is outside %g..%g%s (the grid's limit)", where(w, sizeof w, name, line), field, v,
+                  lo, hi, unit);
+}
+
+int g2g_check_mu(g2g_diag *d, const char *name, size_t line, double mu) {
+  if (!(mu >= 0 && mu <= G2G_MAX_MU)) return outside(d, name, line, "mu", mu, 0, G2G_MAX_MU, "");
+  return 0;
+}
+
+int g2g_check_point(g2g_diag *d, const char *name, size_t line, double x, double y, double z, double mu) {
+  if (!(fabs(x) <= G2G_MAX_COORD)) return outside(d, name, line, "x", x, -G2G_MAX_COORD, G2G_MAX_COORD, " m");
+  if (!(fabs(y) <= G2G_MAX_COORD)) return outside(d, name, line, "y", y, -G2G_MAX_COORD, G2G_MAX_COORD, " m");
+  if (!(fabs(z) <= G2G_MAX_HEIGHT)) return outside(d, name, line, "z", z, -G2G_MAX_HEIGHT, G2G_MAX_HEIGHT, " m");
+  return mu < 0 ? 0 : g2g_check_mu(d, name, line, mu);
+}
+
 int g2g_mesh_add_tri(g2g_mesh *m, uint32_t a, uint32_t b, uint32_t c, double mu) {
   if (m->ntri + 1 > m->cap_tri) {
     size_t cap = m->cap_tri;

@@ -311,6 +311,7 @@ static int parse(cli *c, int argc, char **argv, g2g_diag *d) {
       c->opt.cell = num[0];
     } else if (!strcmp(name, "--mu")) {
       if (numbers(val, num, 1) != 1 || !(num[0] >= 0)) return fail("--mu: '%s' is not a friction value >= 0", val);
+      if (!(num[0] <= G2G_MAX_MU)) return fail("--mu: %s is outside 0..100 (the grid's limit)", val);
       c->opt.mu_default = num[0];
     } else if (!strcmp(name, "--crg-format")) {
       c->crg_format = g2g_crg_format(val);

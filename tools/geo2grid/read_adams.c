@@ -291,6 +291,7 @@ int g2g_read_adams(const char *name, const char *data, size_t len, g2g_mesh *out
       r.ids[r.nids].index = (uint32_t)out->npts;
       r.ids[r.nids].line = line;
       r.nids++;
+      if (g2g_check_point(d, name, line, xyz[0], xyz[1], xyz[2], -1)) goto done;
       if (g2g_mesh_add_point(out, xyz[0], xyz[1], xyz[2], -1)) {
         g2g_fail(d, "%s:%zu: out of memory", name, line);
         goto done;
@@ -331,6 +332,7 @@ int g2g_read_adams(const char *name, const char *data, size_t len, g2g_mesh *out
                  g2g_quote(q, sizeof q, tok[3], tn[3]));
         goto done;
       }
+      if (nt == 4 && g2g_check_mu(d, name, line, e.mu)) goto done;
       if (add_elem(&r, &e)) {
         g2g_fail(d, "%s:%zu: out of memory", name, line);
         goto done;

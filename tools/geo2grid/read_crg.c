@@ -374,7 +374,9 @@ static int build_road(const char *name, size_t line, const crg_header *h, const 
           goto done;
         }
         id = (uint32_t)out->npts;
-        if (g2g_mesh_add_point(out, x - v * sin(phi), y + v * cos(phi), z + bank * v + zz, -1)) {
+        double px = x - v * sin(phi), py = y + v * cos(phi), pz = z + bank * v + zz;
+        if (g2g_check_point(d, name, line, px, py, pz, -1)) goto done;
+        if (g2g_mesh_add_point(out, px, py, pz, -1)) {
           g2g_fail(d, "%s: out of memory", name);
           goto done;
         }

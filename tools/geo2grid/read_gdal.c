@@ -93,6 +93,9 @@ int g2g_read_gdal(const char *path, g2g_mesh *out, char **crs, g2g_diag *d) {
       if (!isfinite(v) || (has_nodata && v == nodata)) continue;
       idx[k] = (uint32_t)out->npts;
       double x = gt[0] + ((double)i + 0.5) * gt[1], y = gt[3] + ((double)j + 0.5) * gt[5];
+      char pixel[4200];
+      snprintf(pixel, sizeof pixel, "%s: pixel (%zu, %zu)", path, i, j);
+      if (g2g_check_point(d, pixel, 0, x, y, v, -1)) goto done;
       if (g2g_mesh_add_point(out, x, y, v, -1)) {
         g2g_fail(d, "%s: out of memory", path);
         goto done;

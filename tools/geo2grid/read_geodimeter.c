@@ -291,6 +291,7 @@ static int define(geo_reader *r, const geo_block *b, double e, double n, double 
       k->z = z;
       k->has_z = 1;
     }
+    if (g2g_check_point(r->d, r->file, b->line, e, n, z, mu)) return -1;
     if (g2g_mesh_add_point(r->out, e, n, z, mu))
       return g2g_fail(r->d, "%s:%zu: out of memory", r->file, b->line);
   }

@@ -57,6 +57,7 @@ int g2g_read_obj(const char *name, const char *data, size_t len, int up_y, g2g_m
           return g2g_fail(d, "%s:%zu: v: more than 4 numbers", name, line);
       }
       double x = c[0] / w, y = c[1] / w, z = c[2] / w;
+      if (g2g_check_point(d, name, line, x, up_y ? -z : y, up_y ? y : z, -1)) return -1;
       int rc = up_y ? g2g_mesh_add_point(out, x, -z, y, -1) : g2g_mesh_add_point(out, x, y, z, -1);
       if (rc) return g2g_fail(d, "%s:%zu: out of memory", name, line);
     } else if (tn == 1 && kw[0] == 'f') {

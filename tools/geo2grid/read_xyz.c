@@ -120,6 +120,7 @@ int g2g_read_xyz(const char *name, const char *data, size_t len, g2g_mesh *out, 
     if (col[3] >= 0 && val[3] < 0)
       return g2g_fail(d, "%s:%zu: column %d (mu): friction %g is negative", name, line,
                       col[3] + 1, val[3]);
+    if (g2g_check_point(d, name, line, val[0], val[1], val[2], val[3])) return -1;
     if (g2g_mesh_add_point(out, val[0], val[1], val[2], val[3]))
       return g2g_fail(d, "%s:%zu: out of memory", name, line);
     points++;
