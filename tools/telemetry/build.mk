@@ -42,7 +42,7 @@ $(TEL_BUILD)/%.o: $(TEL_DIR)/%.c $(TEL_HDR)
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) $(SKOG_TELEMETRY_INC) $(CFLAGS_ALL) -fPIC -c $< -o $@
 
-$(SKOG_TELEMETRY_A): $(TEL_BUILD)/skog_telemetry.o $(TEL_BUILD)/log_writer.o
+$(SKOG_TELEMETRY_A): $(TEL_BUILD)/skog_telemetry.o $(TEL_BUILD)/log_writer.o $(TEL_BUILD)/tcpq_probe.o
 	@rm -f $@
 	ar rcs $@ $^
 

@@ -11,6 +11,7 @@
 #include <lcm/lcm.h>
 
 #include "log_writer.h"
+#include "tcpq_probe.h"
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -220,12 +221,16 @@ int skog_telemetry_open(const skog_telemetry_options *opt, skog_telemetry **out,
     return tel_fail(err, SKOG_ENOMEM, "telemetry: out of memory");
   }
 
+  char why_tcpq[512];
   if (log_path[0]) {
     char why[256];
     if (tel_writer_open(log_path, o.log_buffer, &tel->writer, why, sizeof why) != 0) {
       skog_telemetry_close(tel);
       return tel_fail(err, SKOG_EIO, "telemetry: %s", why);
     }
+  } else if (tcpq_probe(url, why_tcpq, sizeof why_tcpq) != 0) {
+    skog_telemetry_close(tel);
+    return tel_fail(err, SKOG_EIO, "telemetry: %s: cannot connect to the LCM tcpq server (%s)", url, why_tcpq);
   } else if (!(tel->lcm = lcm_create(url))) {
     skog_telemetry_close(tel);
     return tel_fail(err, SKOG_EIO, "telemetry: LCM cannot open %s", url);
