@@ -6,6 +6,17 @@ SKOG_TRACK := $(BUILD)/bin/skog-track
 BINS += $(SKOG_TRACK)
 INSTALL_BIN += $(SKOG_TRACK)
 
-$(SKOG_TRACK): tools/skog-track/skog_track.c $(LIB_HDR) $(TOOL_UTIL_HDR) $(LIB_A) $(OUTSET_OBJ)
+SKOG_TRACK_SRC := tools/skog-track/skog_track.c tools/skog-track/stone_index.c
+
+$(SKOG_TRACK): $(SKOG_TRACK_SRC) tools/skog-track/stone_index.h $(LIB_HDR) $(TOOL_UTIL_HDR) $(LIB_A) $(OUTSET_OBJ)
 	@mkdir -p $(@D)
-	$(CC) $(CPPFLAGS) -I$(OUTSET_DIR) $(CFLAGS_ALL) $< -o $@ $(LDFLAGS_ALL) $(OUTSET_OBJ) $(LIB_A) $(LIB_LIBS)
+	$(CC) $(CPPFLAGS) -I$(OUTSET_DIR) $(CFLAGS_ALL) $(SKOG_TRACK_SRC) -o $@ $(LDFLAGS_ALL) $(OUTSET_OBJ) $(LIB_A) $(LIB_LIBS)
+
+# make bench runs every program in BENCH_PROGS: this one is a shell script.
+SKOG_TRACK_BENCH := $(BUILD)/bench/bench_skog_track
+$(SKOG_TRACK_BENCH): tests/bench/bench_skog_track.sh $(SKOG_TRACK)
+	@mkdir -p $(@D)
+	printf '#!/bin/sh\nexec sh %s %s\n' $(abspath tests/bench/bench_skog_track.sh) $(abspath $(BUILD)) > $@
+	chmod +x $@
+BINS += $(SKOG_TRACK_BENCH)
+BENCH_PROGS += $(SKOG_TRACK_BENCH)

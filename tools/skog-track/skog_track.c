@@ -10,6 +10,9 @@
  *   skog-track stone  -o FILE --x X --y Y --height H --radius R [...]
  *   skog-track stones -o FILE [--seed N] [--count N] [--hmin M] [--hmax M] [...]
  *
+ * Stones are sampled tile by tile (stone_index.h); --no-index samples one
+ * terrain holding them all, the slow reference the tests compare with.
+ *
  * Manual: docs/skog-sim.md ("Test tracks"). */
 #include <errno.h>
 #include <math.h>
@@ -22,6 +25,7 @@
 
 #include "outset.h"
 #include "skog/skog.h"
+#include "stone_index.h"
 #include "tool_util.h"
 
 
@@ -41,6 +45,8 @@ static const char usage[] =
     "  --length M         along x (default 25)     --width M    across y (default 5)\n"
     "  --cell M           node spacing (default 0.02)\n"
     "  --mu MU            friction at every node (default 0.8)\n"
+    "  --no-index         stone, stones: every node checks every stone (the slow\n"
+    "                     reference the indexed sampling is tested against)\n"
     "  --help             this text\n";
 
 static void die(int code, const char *fmt, ...) {
@@ -81,13 +87,17 @@ int main(int argc, char **argv) {
   const char *out = NULL;
   double length = 25, width = 5, cell = 0.02, mu = 0.8, angle = NAN, sx = NAN, sy = NAN, sh = NAN,
          sr = NAN, hmin = 0.1, hmax = 0.4;
-  int dir_y = 0, count = 40;
+  int dir_y = 0, count = 40, no_index = 0;
   uint64_t seed = 1;
   for (int i = 2; i < argc; i++) {
     const char *a = argv[i];
     if (strcmp(a, "--help") == 0) {
       fputs(usage, stdout);
       return 0;
+    }
+    if (!strcmp(a, "--no-index") && (k_stone || k_stones)) {
+      no_index = 1;
+      continue;
     }
     if (i + 1 >= argc) die(2, "%s: needs a value (see --help)", a);
     const char *v = argv[++i];
@@ -139,8 +149,10 @@ int main(int argc, char **argv) {
   if (k_stone || k_stones) {
     /* stones as library obstacles, then the terrain sampled at every node */
     uint64_t st = seed;
-    int nstones = k_stone ? 1 : count;
-    for (int s = 0; s < nstones; s++) {
+    size_t nstones = k_stone ? 1 : (size_t)count;
+    skog_obstacle *stones = malloc((nstones ? nstones : 1) * sizeof *stones);
+    if (!stones) die(1, "out of memory for %zu stones", nstones);
+    for (size_t s = 0; s < nstones; s++) {
       skog_obstacle ob = SKOG_OBSTACLE_INIT;
       ob.kind = SKOG_OBSTACLE_PARABOLOID;
       double h, r, x, y;
@@ -154,14 +166,22 @@ int main(int argc, char **argv) {
       }
       ob.centre[0] = x, ob.centre[1] = y, ob.centre[2] = 0;
       ob.size[0] = ob.size[1] = r, ob.size[2] = h;
-      if (skog_terrain_add_obstacle(t, &ob, &err)) die(1, "stone %d: %s", s, err.message);
+      stones[s] = ob;
     }
-    for (size_t j = 0; j < ny; j++)
-      for (size_t i = 0; i < nx; i++) {
-        skog_terrain_point p;
-        skog_terrain_sample(t, (double)i * cell, (double)j * cell, &p);
-        z[j * nx + i] = p.z, gx[j * nx + i] = p.dzdx, gy[j * nx + i] = p.dzdy;
-      }
+    if (no_index) { /* the reference: every sample checks every stone */
+      for (size_t s = 0; s < nstones; s++)
+        if (skog_terrain_add_obstacle(t, &stones[s], &err)) die(1, "stone %zu: %s", s, err.message);
+      for (size_t j = 0; j < ny; j++)
+        for (size_t i = 0; i < nx; i++) {
+          skog_terrain_point p;
+          skog_terrain_sample(t, (double)i * cell, (double)j * cell, &p);
+          z[j * nx + i] = p.z, gx[j * nx + i] = p.dzdx, gy[j * nx + i] = p.dzdy;
+        }
+    } else {
+      stone_nodes nodes = {nx, ny, cell, z, gx, gy};
+      if (stones_sample_indexed(t, stones, nstones, &nodes, &err)) die(1, "%s", err.message);
+    }
+    free(stones);
     skog_terrain_free(t);
     t = NULL;
     if (skog_terrain_create_grid(&d, &t, &err)) die(1, "%s", err.message);
