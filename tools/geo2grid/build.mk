@@ -19,8 +19,9 @@ G2G_BUILD   := $(BUILD)/geo2grid
 G2G_C_SRC   := $(filter-out $(G2G_DIR)/main.c,$(sort $(wildcard $(G2G_DIR)/*.c)))
 G2G_CXX_SRC := $(sort $(wildcard $(G2G_DIR)/*.cpp))
 G2G_OBJ     := $(patsubst $(G2G_DIR)/%.c,$(G2G_BUILD)/%.o,$(G2G_C_SRC)) \
-               $(patsubst $(G2G_DIR)/%.cpp,$(G2G_BUILD)/%.o,$(G2G_CXX_SRC)) $(OUTSET_OBJ)
-G2G_HDR     := $(wildcard $(G2G_DIR)/*.h) $(OUTSET_DIR)/outset.h
+               $(patsubst $(G2G_DIR)/%.cpp,$(G2G_BUILD)/%.o,$(G2G_CXX_SRC)) $(OUTSET_OBJ) \
+               $(RIG_COMMON_BUILD)/tool_progress.o
+G2G_HDR     := $(wildcard $(G2G_DIR)/*.h) $(OUTSET_DIR)/outset.h $(OUTSET_DIR)/tool_progress.h
 G2G_BIN     := $(BUILD)/bin/geo2grid
 G2G_TEST    := $(BUILD)/tests/test_geo2grid_core
 G2G_TEST_BOUND := $(BUILD)/tests/test_geo2grid_bound

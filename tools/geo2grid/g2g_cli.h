@@ -10,15 +10,6 @@
 /* geo2grid info GRID; returns the exit status. */
 int g2g_info(const char *path, FILE *out);
 
-typedef struct {
-  int enabled, shown, last;
-  char stage[64];
-} g2g_progress;
-
-void g2g_progress_init(g2g_progress *p, int enabled);
-void g2g_progress_stage(void *user, const char *name);
-void g2g_progress_update(void *user, double fraction);
-void g2g_progress_done(g2g_progress *p);
 
 typedef struct {
   g2g_friction_code *list;

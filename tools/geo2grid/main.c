@@ -18,6 +18,7 @@
 #include "g2g_read.h"
 #include "g2g_write.h"
 #include "outset.h"
+#include "tool_progress.h"
 #include "skog/version.h"
 
 static const double MAIN_PI = 3.14159265358979323846;
@@ -540,7 +541,7 @@ int main(int argc, char **argv) {
   memset(&r, 0, sizeof r);
   char *prov = NULL;
   char inputs[2048];
-  g2g_progress progress;
+  tool_progress progress;
   rc = 1;
   if (read_inputs(&c, &survey, &names, inputs, sizeof inputs, &d)) goto done;
   if (c.points_only) {
@@ -549,13 +550,13 @@ int main(int argc, char **argv) {
   }
   if (resolve_frame(&c, &names)) goto done_quiet;
   /* A bar is worth it from about a hundred thousand points. */
-  g2g_progress_init(&progress, c.progress == 1 || (c.progress < 0 && survey.npts >= 100000));
-  c.opt.progress = g2g_progress_update;
-  c.opt.stage = g2g_progress_stage;
+  tool_progress_init(&progress, "geo2grid", c.progress == 1 || (c.progress < 0 && survey.npts >= 100000));
+  c.opt.progress = tool_progress_update;
+  c.opt.stage = tool_progress_stage;
   c.opt.user = &progress;
   if (c.adams) c.opt.tiles = -1; /* the whole triangulation is written */
   int ran = g2g_run(&survey, &c.opt, &r, &d);
-  g2g_progress_done(&progress);
+  tool_progress_done(&progress);
   if (ran) goto done;
   char codes[1024] = "";
   for (size_t k = 0, o = 0; k < c.codes.n && o < sizeof codes; k++)

@@ -40,6 +40,14 @@ struct LmResult {
   Eigen::VectorXi at_bound; // 1 where the solution sits on a bound
 };
 
+// The most evaluations of the residuals levenberg_marquardt makes for p
+// parameters: at the start one and a Jacobian (2p), then per iteration a
+// trial step and, when it is taken, a Jacobian. Each evaluation runs the
+// model once per point, so this times the points bounds a fit's work.
+inline long lm_max_evaluations(long p, const LmOptions &opt = LmOptions()) {
+  return (1 + long(opt.max_iterations)) * (1 + 2 * p);
+}
+
 // Minimises |r(x)|^2 over lo <= x <= hi from x0. Jacobian by central
 // differences (one-sided at a bound).
 LmResult levenberg_marquardt(const Residuals &f, const Eigen::VectorXd &x0,

@@ -14,12 +14,14 @@
 #include <vector>
 
 #include <strings.h>
+#include <time.h>
 
 #include "fit_data.hpp"
 #include "fit_lm.hpp"
 
 extern "C" {
 #include "outset.h"
+#include "tool_progress.h"
 #include "rig_plot.h"
 }
 
@@ -51,7 +53,11 @@ const char usage[] =
     "\n"
     "Prints each parameter with its standard error from the Jacobian at the\n"
     "solution (covariance s^2 (J^T J)^-1), the correlations, and each table's RMS\n"
-    "and largest residual. Exit status: 0 done, 1 a failure, 2 a usage error.\n";
+    "and largest residual. Exit status: 0 done, 1 a failure, 2 a usage error.\n"
+    "\n"
+    "Run time: each evaluation solves the tyre once per table row, and a fit makes\n"
+    "at most (1 + 200)(1 + 2 keys) evaluations (1005 for K1, K2); on a terminal a\n"
+    "progress bar on standard error counts them against that bound.\n";
 
 int error_exit(int code, const std::string &msg) {
   std::string m = msg;
@@ -165,7 +171,30 @@ bool residuals(Fit &fit, std::vector<std::unique_ptr<ForceModel>> &models,
   return true;
 }
 
-int run_fit(Fit &fit, const skog_tyre_params *start, std::string &err) {
+// The progress bar of a fit (on a terminal): evaluations done against the
+// most there can be (lm_max_evaluations), redrawn at most five times a
+// second. A fit usually converges long before the bound; the bar is then
+// cleared.
+struct FitProgress {
+  tool_progress bar;
+  long done = 0, bound = 1;
+  double next = 0;
+  std::string what;
+
+  void evaluated() {
+    done++;
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    double now = double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+    if (now < next) return;
+    next = now + 0.2;
+    std::string stage = what + ", evaluation " + std::to_string(done) + " of at most " + std::to_string(bound);
+    tool_progress_stage(&bar, stage.c_str());
+    tool_progress_update(&bar, double(done) / double(bound));
+  }
+};
+
+int run_fit(Fit &fit, const skog_tyre_params *start, FitProgress &progress, std::string &err) {
   std::vector<std::unique_ptr<ForceModel>> models;
   try {
     if (fit.kind == Kind::Force)
@@ -192,7 +221,14 @@ int run_fit(Fit &fit, const skog_tyre_params *start, std::string &err) {
   if (skog_tyre_params_copy(start, &work_raw, &e) != SKOG_OK) return err = e.message, 1;
   Params work(work_raw);
   std::string model_err;
+  size_t points = 0;
+  for (const Table *t : fit.tables) points += t->x.size();
+  progress.done = 0, progress.next = 0;
+  progress.bound = lm_max_evaluations(n);
+  progress.what = std::string(fit.kind == Kind::Force ? "spring" : "area") + " fit over " + std::to_string(points) +
+                  " rows";
   Residuals f = [&](const Eigen::VectorXd &x, Eigen::VectorXd &r) {
+    progress.evaluated();
     return apply(fit, x, work.p, model_err) && residuals(fit, models, work.p, r, false, model_err);
   };
   fit.lm = levenberg_marquardt(f, x0, lo, hi);
@@ -454,9 +490,13 @@ int main(int argc, char **argv) {
   skog_tyre_params *fitted_raw = nullptr;
   if (skog_tyre_params_copy(start.p, &fitted_raw, &e) != SKOG_OK) return error_exit(1, e.message);
   Params fitted(fitted_raw);
+  FitProgress progress;
+  tool_progress_init(&progress.bar, "skog-fit", !quiet);
   for (Fit &fit : fits) {
     std::string err;
-    if (run_fit(fit, start.p, err)) return error_exit(1, err);
+    int rc = run_fit(fit, start.p, progress, err);
+    tool_progress_done(&progress.bar);
+    if (rc) return error_exit(1, err);
     Eigen::VectorXd x = fit.lm.x;
     if (!apply(fit, x, fitted.p, err)) return error_exit(1, "fitted value refused: " + err);
   }
