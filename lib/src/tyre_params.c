@@ -102,7 +102,9 @@ static const sk_tyre_key sk_tyre_keys[] = {
      "quadratic radial stiffness per element, k2 of (2)-(4)"},
     {"K_INTERRADIAL", SEC_VERTICAL, F(k_interradial), "N/m", D_STIFF, 0, 1e9, K_REQUIRED, 13200, 0,
      "interradial stiffness between neighbouring elements, k of (2)-(4)"},
-    {"C_RADIAL", SEC_VERTICAL, F(c_radial), "N s/m", D_DAMP, 0, 1e7, K_REQUIRED, 136, 0,
+    /* 5e5: what a forwarder's run stays stable with at dt = 1 ms, with a
+     * margin (skog-sim on track 5: 9.4e5 ran, 1.03e6 diverged) */
+    {"C_RADIAL", SEC_VERTICAL, F(c_radial), "N s/m", D_DAMP, 0, 5e5, K_REQUIRED, 136, 0,
      "radial damping per element, c_r of §4 (the project's addition)"},
     {"MU_SCALE", SEC_FRICTION, F(mu_scale), "", D_NONE, 0, 10, 0, 1.0, 1.0,
      "the tyre's scale on the ground's friction value: mu0 = MU_SCALE * mu(ground) (§6)"},

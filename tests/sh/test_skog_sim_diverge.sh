@@ -1,10 +1,12 @@
 #!/bin/sh
 # A blown-up run is a failure (docs/skog-sim.md): skog-sim stops with exit
 # 1 and one line naming when and what (the body and the bound), never a
-# normal summary. Two ways to blow it up within the accepted values: a
-# radial damping of 1e7 N s/m at dt = 1 ms (6 GJ and -106 m/s in 10 ms,
-# status 0, on the first build), and a drive with the largest torque and
-# speed gains the machine file accepts (24 GJ, status 0).
+# normal summary. The accepted values are stable at dt = 1 ms
+# (test_skog_sim_limits.sh); two ways to blow a run up with them at a
+# larger --dt: the largest radial damping (5e5 N s/m) at 2 ms, and the
+# largest drive torque and speed gains at 8 ms. (Before the bounds were
+# tightened, C_RADIAL = 1e7 reached 6 GJ and -106 m/s in 10 ms at 1 ms, and
+# a drive of 1e7 N m with gains of 1000 24 GJ, both with status 0.)
 set -eu
 top=$(cd "$(dirname "$0")/../.." && pwd)
 b=${BUILD:-$top/build}
@@ -20,11 +22,12 @@ diverges() {
     fail "not named: $(cat "$tmp/err")"
   [ ! -e "$tmp/summary.txt" ] || fail "a diverged run wrote its summary"
 }
-diverges --machine "$m" --tyre-set C_RADIAL=1e7
+diverges --machine "$m" --tyre-set C_RADIAL=5e5 --dt 0.002
+echo "C_RADIAL = 5e5 at 2 ms: $(cat "$tmp/err")"
 mkdir "$tmp/machines"
-sed 's/^max_wheel_torque .*/max_wheel_torque = 1e7/; s/^speed_kp .*/speed_kp = 1000/; s/^speed_ki .*/speed_ki = 1000/' \
+sed 's/^max_wheel_torque .*/max_wheel_torque = 1e5/; s/^speed_kp .*/speed_kp = 50/; s/^speed_ki .*/speed_ki = 100/' \
   "$m" >"$tmp/machines/wild.machine"
-grep -q '^speed_ki = 1000' "$tmp/machines/wild.machine" || fail "the machine file changed its keys"
+grep -q '^speed_ki = 100$' "$tmp/machines/wild.machine" || fail "the machine file changed its keys"
 ln -s "$top/tyres" "$tmp/tyres"
-diverges --machine "$tmp/machines/wild.machine"
+diverges --machine "$tmp/machines/wild.machine" --dt 0.008
 echo "ok: diverged runs fail, naming when and what"

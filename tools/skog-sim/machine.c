@@ -105,10 +105,14 @@ static const key_def keys[] = {
     {S_WHEEL, "inertia", V_NUM, 2, 1e-6, 1e6, 1, "kg m^2"},
     {S_WHEEL, "tyre", V_PATH, 0, 0, 0, 1, ""},
 
-    {S_DRIVELINE, "max_wheel_torque", V_NUM, 1, 1e-3, 1e7, 1, "N m"},
+    /* The drive's bounds are what stays stable at dt = 1 ms, with a margin
+     * (docs/formats/machine.md): on track 5, gains of 1000 diverged from a
+     * torque of 1.5e4 N m on; at 1e5 N m a speed_kp of 178 diverged, 143 ran;
+     * the corner 1e5 N m, kp 50, ki 100 runs. */
+    {S_DRIVELINE, "max_wheel_torque", V_NUM, 1, 1e-3, 1e5, 1, "N m"},
     {S_DRIVELINE, "rolling_radius", V_NUM, 1, 0.01, 10, 1, "m"},
-    {S_DRIVELINE, "speed_kp", V_NUM, 1, 0, 1000, 1, ""},
-    {S_DRIVELINE, "speed_ki", V_NUM, 1, 0, 1000, 1, "1/s"},
+    {S_DRIVELINE, "speed_kp", V_NUM, 1, 0, 50, 1, ""},
+    {S_DRIVELINE, "speed_ki", V_NUM, 1, 0, 100, 1, "1/s"},
     {S_DRIVELINE, "max_acceleration", V_NUM, 1, 1e-3, 100, 1, "m/s^2"},
     {S_DRIVELINE, "brake_torque", V_NUM, 1, 1e-3, 1e7, 1, "N m"},
 
