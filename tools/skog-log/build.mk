@@ -44,7 +44,7 @@ $(BUILD)/fuzz/fuzz_skog_log_%: tests/fuzz/fuzz_skog_log_%.c tests/fuzz/fuzz_skog
                                $(LCMTYPES_STAMP) scripts/fuzz-run.sh
 	@mkdir -p $(@D)
 	$(CLANG) -std=c11 $(CPPFLAGS) -I$(SL_DIR) $(LCMTYPES_INC) $(FUZZ_FLAGS) -Wno-cast-function-type \
-	  -fsanitize=fuzzer $< $(SL_CORE_SRC) $(LCMTYPES_GEN_C) -o $@ $(LCM_LIBS) -lm
+	  -DFUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION -fsanitize=fuzzer $< $(SL_CORE_SRC) $(LCMTYPES_GEN_C) -o $@ $(LCM_LIBS) -lm
 	printf 'exec sh %s %s\n' $(abspath scripts/fuzz-run.sh) $(abspath $@) > $@.sh
 
 endif

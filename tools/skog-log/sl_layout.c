@@ -100,8 +100,21 @@ int sl_layout_name(const sl_layout *l, uint64_t column, char *buf, size_t n) {
     idx[d] = dims[d] ? k % dims[d] : 0;
     k = dims[d] ? k / dims[d] : 0;
   }
-  size_t used = (size_t)snprintf(buf, n, "%s", f->name);
-  for (int d = 0; d < f->ndim && used < n; d++)
-    used += (size_t)snprintf(buf + used, n - used, "[%llu]", (unsigned long long)idx[d]);
+  /* By hand, not snprintf: a name per column is most of csv's header and
+   * of stats' table. */
+  if (n == 0) return 0;
+  size_t used = 0;
+  for (const char *c = f->name; *c && used + 1 < n; c++) buf[used++] = *c;
+  for (int d = 0; d < f->ndim; d++) {
+    char digits[24];
+    int nd = 0;
+    uint64_t v = idx[d];
+    do digits[nd++] = (char)('0' + v % 10), v /= 10;
+    while (v);
+    if (used + 1 < n) buf[used++] = '[';
+    while (nd > 0 && used + 1 < n) buf[used++] = digits[--nd];
+    if (used + 1 < n) buf[used++] = ']';
+  }
+  buf[used] = '\0';
   return 0;
 }

@@ -47,10 +47,19 @@ static int add_value(void *user, uint64_t column, const sl_field *f, const sl_va
   return 0;
 }
 
-static void cell(FILE *o, double v) {
-  char b[40];
-  sl_format_double(b, sizeof b, v);
-  fprintf(o, " %15s", b);
+/* One column's line in one printf: five calls a column were most of
+ * the fuzz target's time after the numbers themselves. */
+static void column_line(FILE *o, const char *name, const acc *a) {
+  if (!a->n) {
+    fprintf(o, "  %-28s %9llu\n", name, 0ULL);
+    return;
+  }
+  char c[4][40];
+  sl_format_double(c[0], sizeof c[0], a->min);
+  sl_format_double(c[1], sizeof c[1], a->mean);
+  sl_format_double(c[2], sizeof c[2], a->max);
+  sl_format_double(c[3], sizeof c[3], a->n > 1 ? sqrt(a->m2 / (double)(a->n - 1)) : 0.0);
+  fprintf(o, "  %-28s %9llu %15s %15s %15s %15s\n", name, (unsigned long long)a->n, c[0], c[1], c[2], c[3]);
 }
 
 int sl_stats(sl_ctx *ctx, const uint8_t *buf, size_t len, const char *channel) {
@@ -125,14 +134,7 @@ int sl_stats(sl_ctx *ctx, const uint8_t *buf, size_t len, const char *channel) {
       int f = sl_layout_field(s->layout, col);
       if (f < 0 || c->type->fields[f].prim == SL_STRING) continue;
       sl_layout_name(s->layout, col, name, sizeof name);
-      fprintf(o, "  %-28s %9llu", name, (unsigned long long)a->n);
-      if (a->n) {
-        cell(o, a->min);
-        cell(o, a->mean);
-        cell(o, a->max);
-        cell(o, a->n > 1 ? sqrt(a->m2 / (double)(a->n - 1)) : 0.0);
-      }
-      fputc('\n', o);
+      column_line(o, name, a);
     }
     if (s->layout->ncolumns > s->ncols)
       fprintf(o, "  (%llu more columns not summarised)\n",
