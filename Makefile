@@ -53,11 +53,15 @@ CCD_CFLAGS := $(shell pkg-config --cflags ccd 2>/dev/null)
 CCD_LIBS   := $(or $(shell pkg-config --libs ccd 2>/dev/null),-lccd)
 LIB_LIBS   := $(CCD_LIBS) -lm
 
-LIB_SRC := $(sort $(wildcard lib/src/*.c))
+LIB_SRC := $(sort $(wildcard lib/src/*.c lib/src/text/*.c))
 LIB_OBJ := $(patsubst lib/src/%.c,$(BUILD)/lib/%.o,$(LIB_SRC))
-LIB_HDR := $(wildcard lib/include/skog/*.h) $(wildcard lib/src/*.h)
+LIB_HDR := $(wildcard lib/include/skog/*.h) $(wildcard lib/src/*.h lib/src/text/*.h)
 LIB_A   := $(BUILD)/lib/libskog.a
 LIB_SO  := $(BUILD)/lib/libskog.so.$(VERSION)
+# The TeimOrbit text module (lib/src/text/tir_text.h), for the tools that
+# read the same grammar: its objects go into tools/shared's archive.
+LIB_TEXT_OBJ := $(BUILD)/lib/text/tir_text.o $(BUILD)/lib/error_report.o
+LIB_TEXT_INC := -Ilib/src/text
 
 # What parts add: programs to build, unit tests, shell tests, benches.
 BINS        :=
@@ -94,8 +98,12 @@ UNINSTALL_FILES :=
 .DEFAULT_GOAL := all
 
 # Before the rules that list TEST_PROGS, BENCH_PROGS and BINS: the parts'
-# additions must be in those lists when the prerequisites are read.
--include python/build.mk $(sort $(wildcard tools/*/build.mk plugins/*/build.mk))
+# additions must be in those lists when the prerequisites are read. The
+# layers in order, each using only those before it: the library, the code
+# the tools share (tools/shared, then tools/rig-common), then the programs.
+TOOLS_LAYERED := tools/shared/build.mk tools/rig-common/build.mk
+-include python/build.mk $(TOOLS_LAYERED) \
+  $(sort $(filter-out $(TOOLS_LAYERED),$(wildcard tools/*/build.mk)) $(wildcard plugins/*/build.mk))
 
 all: lib $(TEST_PROGS) $(BENCH_PROGS) bins
 lib: $(LIB_A) $(BUILD)/lib/$(SONAME) $(BUILD)/lib/libskog.so
@@ -176,12 +184,20 @@ $(BUILD)/fuzz/lib/%.o: lib/src/%.c $(LIB_HDR)
 	@mkdir -p $(@D)
 	$(CLANG) -std=c11 $(CPPFLAGS) $(CCD_CFLAGS) $(FUZZ_FLAGS) -Wall -Wextra -c $< -o $@
 
+# The tools' shared code, for the targets that fuzz a tool's parser.
+FUZZ_TOOLS_OBJ := $(patsubst tools/shared/%.c,$(BUILD)/fuzz/tools-shared/%.o,$(TOOLS_SHARED_SRC))
+.SECONDARY: $(FUZZ_TOOLS_OBJ)
+
+$(BUILD)/fuzz/tools-shared/%.o: tools/shared/%.c $(TOOLS_SHARED_HDR)
+	@mkdir -p $(@D)
+	$(CLANG) -std=c11 $(CPPFLAGS) $(LIB_TEXT_INC) $(FUZZ_FLAGS) -Wall -Wextra -c $< -o $@
+
 # A target, and a one-line runner beside it so that run-tests.sh can count
 # it as a test.
 # -MMD: a target that #includes a tool's sources is rebuilt when they change.
-$(BUILD)/fuzz/%: tests/fuzz/%.c $(FUZZ_LIB_OBJ) scripts/fuzz-run.sh
-	$(CLANG) -std=c11 $(CPPFLAGS) -Ilib/src -Itools/common $(FUZZ_FLAGS) -fsanitize=fuzzer -MMD -MP -MF $@.d $< \
-	  $(FUZZ_LIB_OBJ) -o $@ $(LIB_LIBS)
+$(BUILD)/fuzz/%: tests/fuzz/%.c $(FUZZ_LIB_OBJ) $(FUZZ_TOOLS_OBJ) scripts/fuzz-run.sh
+	$(CLANG) -std=c11 $(CPPFLAGS) -Ilib/src $(LIB_TEXT_INC) $(TOOLS_SHARED_INC) $(FUZZ_FLAGS) -fsanitize=fuzzer -MMD -MP -MF $@.d $< \
+	  $(FUZZ_TOOLS_OBJ) $(FUZZ_LIB_OBJ) -o $@ $(LIB_LIBS)
 	printf 'exec sh %s %s\n' $(abspath scripts/fuzz-run.sh) $(abspath $@) > $@.sh
 
 -include $(addsuffix .d,$(FUZZ_PROGS))

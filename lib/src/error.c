@@ -1,8 +1,5 @@
-/* Error names and the helper that fills a caller's skog_error. */
-#include "error_report.h"
-
-#include <stdarg.h>
-#include <stdio.h>
+/* Error names (skog_strerror). */
+#include "skog/error.h"
 
 const char *skog_strerror(int code) {
   switch (code) {
@@ -19,23 +16,5 @@ const char *skog_strerror(int code) {
     case SKOG_ECALLBACK: return "callback failed";
     case SKOG_ENOCONV: return "did not converge";
     default: return "unknown error code";
-  }
-}
-
-int sk_fail(skog_error *err, int code, const char *fmt, ...) {
-  if (err) {
-    va_list ap;
-    err->code = code;
-    va_start(ap, fmt);
-    vsnprintf(err->message, sizeof err->message, fmt, ap);
-    va_end(ap);
-  }
-  return code;
-}
-
-void sk_clear_error(skog_error *err) {
-  if (err) {
-    err->code = SKOG_OK;
-    err->message[0] = '\0';
   }
 }

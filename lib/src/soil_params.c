@@ -10,7 +10,7 @@
 
 #include "error_report.h"
 #include "soil_params.h"
-#include "tir_text.h"
+#include "text/tir_text.h"
 
 enum { SEC_MDI_HEADER, SEC_UNITS, SEC_MODEL, SEC_PRESSURE_SINKAGE, SEC_SHEAR, SEC_LAYER, SEC_COUNT };
 static const char *const section_names[SEC_COUNT] = {"MDI_HEADER", "UNITS", "MODEL",

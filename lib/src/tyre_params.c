@@ -15,7 +15,7 @@
 #include <string.h>
 
 #include "error_report.h"
-#include "tir_text.h"
+#include "text/tir_text.h"
 #include "tyre_params.h"
 
 /* --- sections ------------------------------------------------------------ */

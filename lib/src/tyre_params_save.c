@@ -11,7 +11,7 @@
 
 #include "error_report.h"
 #include "file_replace.h"
-#include "tir_text.h"
+#include "text/tir_text.h"
 #include "tyre_params.h"
 
 /* The comment, one "$ " line for each of its lines, unprintable bytes

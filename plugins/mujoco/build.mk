@@ -65,9 +65,9 @@ $(BUILD)/plugins/mujoco/forwarder/%.o: plugins/mujoco/forwarder/%.c plugins/mujo
 	$(CC) $(CPPFLAGS) -Iplugins/mujoco -Iplugins/mujoco/forwarder -Itools/skog-sim $(MUJOCO_CFLAGS) \
 	  $(CFLAGS_ALL) -c $< -o $@
 
-$(SKOG_MJSIM): $(SKOG_MJSIM_OBJ) $(SKOG_MJSIM_MC) $(BUILD)/lib/libskog.so
+$(SKOG_MJSIM): $(SKOG_MJSIM_OBJ) $(SKOG_MJSIM_MC) $(TOOLS_SHARED_A) $(BUILD)/lib/libskog.so
 	@mkdir -p $(@D)
-	$(CC) $(LDFLAGS_ALL) -o $@ $(SKOG_MJSIM_OBJ) $(SKOG_MJSIM_MC) -L$(BUILD)/lib -lskog $(MUJOCO_LIBS) -lm \
+	$(CC) $(LDFLAGS_ALL) -o $@ $(SKOG_MJSIM_OBJ) $(SKOG_MJSIM_MC) $(TOOLS_SHARED_A) -L$(BUILD)/lib -lskog $(MUJOCO_LIBS) -lm \
 	  -Wl,-rpath,'$$ORIGIN/../lib'
 
 # make install (the rules of the top-level Makefile): the plug-in in a

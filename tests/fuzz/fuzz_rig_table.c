@@ -1,5 +1,5 @@
 /* libFuzzer target: the measured-table parser of skog-rig and skog-fit
- * (tools/common/rig_table.c, docs/formats/tables.md), included whole.
+ * (tools/rig-common/rig_table.c, docs/formats/tables.md), included whole.
  *
  * Any bytes: never a crash, a leak or undefined behaviour. A failure fills
  * the error with its own code and a one-line message that starts
@@ -12,7 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../../tools/common/rig_table.c"
+#include "../../tools/rig-common/rig_table.c"
 
 static void check(int ok, const char *what) {
   if (!ok) {

@@ -1,5 +1,5 @@
 #!/bin/sh
-# Every tool's outputs against a hostile or careless user (tools/common/
+# Every tool's outputs against a hostile or careless user (tools/shared/
 # outset.h): a device node, a FIFO or a symbolic link named as an output
 # is never replaced (devices are private nodes made by mknod here, never
 # the real /dev); an output that is a folder, or the same file as an input

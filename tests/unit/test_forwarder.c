@@ -140,7 +140,7 @@ static void hostile_input_is_refused(void **state) {
   free(big);
   assert_int_equal(mc_parse("", 0, "e", m, &err), SKOG_EFORMAT);
   assert_int_equal(mc_load("/nonexistent/x.machine", m, &err), SKOG_EIO);
-  assert_string_equal(err.message, "/nonexistent/x.machine: cannot open");
+  assert_string_equal(err.message, "/nonexistent/x.machine: cannot open: No such file or directory");
   free(m);
 }
 

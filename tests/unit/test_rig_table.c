@@ -1,5 +1,5 @@
 /* The measured-table parser of skog-rig and skog-fit
- * (tools/common/rig_table.c, docs/formats/tables.md): a good table reads
+ * (tools/rig-common/rig_table.c, docs/formats/tables.md): a good table reads
  * with its units converted to SI; every kind of bad table fails with its
  * code and a message that names the file and the line. The parser is
  * included whole, as the fuzz target does. */
@@ -7,7 +7,7 @@
 
 #include <string.h>
 
-#include "../../tools/common/rig_table.c"
+#include "../../tools/rig-common/rig_table.c"
 
 static rig_table *parse_ok(const char *text) {
   skog_error err = {0, ""};
@@ -167,19 +167,19 @@ static void test_numbers(void **state) {
   static const double want[] = {72, -1, 0.5, 0.5, 5, 1e5, 1.09e-4, 0};
   for (size_t k = 0; k < sizeof good / sizeof good[0]; k++) {
     double v = -99;
-    assert_int_equal(rig_parse_number(good[k], strlen(good[k]), &v), 0);
+    assert_int_equal(tool_parse_number(good[k], strlen(good[k]), &v), 0);
     assert_true(v == want[k]); /* strtod is correctly rounded: exact */
   }
   static const char *const bad[] = {"", ".", "-", "e5", "1e", "1e+", "nan", "inf", "0x1",
                                     "1,5", " 1", "1 ", "1.2.3", "--1"};
   for (size_t k = 0; k < sizeof bad / sizeof bad[0]; k++) {
     double v;
-    assert_int_equal(rig_parse_number(bad[k], strlen(bad[k]), &v), -1);
+    assert_int_equal(tool_parse_number(bad[k], strlen(bad[k]), &v), -1);
   }
   double v;
-  assert_int_equal(rig_parse_number("1e400", 5, &v), -2);
-  assert_int_equal(rig_parse_number("-1e400", 6, &v), -2);
-  assert_int_equal(rig_parse_number("1e-400", 6, &v), 0); /* underflow to 0 is a number */
+  assert_int_equal(tool_parse_number("1e400", 5, &v), -2);
+  assert_int_equal(tool_parse_number("-1e400", 6, &v), -2);
+  assert_int_equal(tool_parse_number("1e-400", 6, &v), 0); /* underflow to 0 is a number */
 }
 
 static void test_load_names_the_path(void **state) {

@@ -19,9 +19,8 @@ G2G_BUILD   := $(BUILD)/geo2grid
 G2G_C_SRC   := $(filter-out $(G2G_DIR)/main.c,$(sort $(wildcard $(G2G_DIR)/*.c)))
 G2G_CXX_SRC := $(sort $(wildcard $(G2G_DIR)/*.cpp))
 G2G_OBJ     := $(patsubst $(G2G_DIR)/%.c,$(G2G_BUILD)/%.o,$(G2G_C_SRC)) \
-               $(patsubst $(G2G_DIR)/%.cpp,$(G2G_BUILD)/%.o,$(G2G_CXX_SRC)) $(OUTSET_OBJ) \
-               $(RIG_COMMON_BUILD)/tool_progress.o
-G2G_HDR     := $(wildcard $(G2G_DIR)/*.h) $(OUTSET_DIR)/outset.h $(OUTSET_DIR)/tool_progress.h
+               $(patsubst $(G2G_DIR)/%.cpp,$(G2G_BUILD)/%.o,$(G2G_CXX_SRC))
+G2G_HDR     := $(wildcard $(G2G_DIR)/*.h) $(TOOLS_SHARED_HDR)
 G2G_BIN     := $(BUILD)/bin/geo2grid
 G2G_TEST    := $(BUILD)/tests/test_geo2grid_core
 G2G_TEST_BOUND := $(BUILD)/tests/test_geo2grid_bound
@@ -33,11 +32,11 @@ G2G_EIGEN   := $(patsubst -I%,-isystem %,$(or $(shell pkg-config --cflags eigen3
 # GDAL (Debian libgdal-dev) for raster inputs and --geotiff.
 G2G_GDAL_CFLAGS := $(or $(shell pkg-config --cflags gdal 2>/dev/null),-I/usr/include/gdal)
 G2G_GDAL_LIBS   := $(or $(shell pkg-config --libs gdal 2>/dev/null),-lgdal)
-G2G_LIBS    := $(LIB_A) -lqhull_r $(G2G_GDAL_LIBS) $(LIB_LIBS) -lpthread
+G2G_LIBS    := $(TOOLS_SHARED_A) $(LIB_A) -lqhull_r $(G2G_GDAL_LIBS) $(LIB_LIBS) -lpthread
 
 $(G2G_BUILD)/%.o: $(G2G_DIR)/%.c $(G2G_HDR) $(LIB_HDR)
 	@mkdir -p $(@D)
-	$(CC) $(CPPFLAGS) -I$(OUTSET_DIR) $(G2G_GDAL_CFLAGS) $(CFLAGS_ALL) -c $< -o $@
+	$(CC) $(CPPFLAGS) $(TOOLS_SHARED_INC) $(G2G_GDAL_CFLAGS) $(CFLAGS_ALL) -c $< -o $@
 
 $(G2G_BUILD)/%.o: $(G2G_DIR)/%.cpp $(G2G_HDR)
 	@mkdir -p $(@D)
@@ -47,27 +46,27 @@ $(G2G_BUILD)/tests/%.o: $(G2G_DIR)/tests/%.c $(wildcard $(G2G_DIR)/tests/*.h) $(
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) -I$(G2G_DIR) -Itests/unit $(CFLAGS_ALL) -c $< -o $@
 
-$(G2G_BIN): $(G2G_BUILD)/main.o $(G2G_OBJ) $(LIB_A)
+$(G2G_BIN): $(G2G_BUILD)/main.o $(G2G_OBJ) $(TOOLS_SHARED_A) $(LIB_A)
 	@mkdir -p $(@D)
 	$(CXX) $(LDFLAGS_ALL) -o $@ $(G2G_BUILD)/main.o $(G2G_OBJ) $(G2G_LIBS)
 
-$(G2G_TEST): $(G2G_BUILD)/tests/test_geo2grid_core.o $(G2G_BUILD)/tests/stone_field.o $(G2G_OBJ) $(LIB_A)
+$(G2G_TEST): $(G2G_BUILD)/tests/test_geo2grid_core.o $(G2G_BUILD)/tests/stone_field.o $(G2G_OBJ) $(TOOLS_SHARED_A) $(LIB_A)
 	@mkdir -p $(@D)
 	$(CXX) $(LDFLAGS_ALL) -o $@ $(filter %.o,$^) $(G2G_LIBS) -lcmocka
 
-$(G2G_TEST_BOUND): $(G2G_BUILD)/tests/test_geo2grid_bound.o $(G2G_BUILD)/tests/stone_field.o $(G2G_OBJ) $(LIB_A)
+$(G2G_TEST_BOUND): $(G2G_BUILD)/tests/test_geo2grid_bound.o $(G2G_BUILD)/tests/stone_field.o $(G2G_OBJ) $(TOOLS_SHARED_A) $(LIB_A)
 	@mkdir -p $(@D)
 	$(CXX) $(LDFLAGS_ALL) -o $@ $(filter %.o,$^) $(G2G_LIBS) -lcmocka
 
-$(G2G_TEST_TILES): $(G2G_BUILD)/tests/test_geo2grid_tiles.o $(G2G_BUILD)/tests/stone_field.o $(G2G_OBJ) $(LIB_A)
+$(G2G_TEST_TILES): $(G2G_BUILD)/tests/test_geo2grid_tiles.o $(G2G_BUILD)/tests/stone_field.o $(G2G_OBJ) $(TOOLS_SHARED_A) $(LIB_A)
 	@mkdir -p $(@D)
 	$(CXX) $(LDFLAGS_ALL) -o $@ $(filter %.o,$^) $(G2G_LIBS) -lcmocka
 
-$(G2G_TEST_CRG): $(G2G_BUILD)/tests/test_geo2grid_crg.o $(G2G_OBJ) $(LIB_A)
+$(G2G_TEST_CRG): $(G2G_BUILD)/tests/test_geo2grid_crg.o $(G2G_OBJ) $(TOOLS_SHARED_A) $(LIB_A)
 	@mkdir -p $(@D)
 	$(CXX) $(LDFLAGS_ALL) -o $@ $(filter %.o,$^) $(G2G_LIBS) -lcmocka
 
-$(G2G_SYNTH): $(G2G_BUILD)/tests/g2g_synth.o $(G2G_BUILD)/tests/stone_field.o $(G2G_OBJ) $(LIB_A)
+$(G2G_SYNTH): $(G2G_BUILD)/tests/g2g_synth.o $(G2G_BUILD)/tests/stone_field.o $(G2G_OBJ) $(TOOLS_SHARED_A) $(LIB_A)
 	@mkdir -p $(@D)
 	$(CXX) $(LDFLAGS_ALL) -o $@ $(filter %.o,$^) $(G2G_LIBS)
 

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "g2g.h"
+#include "tool_number.h"
 
 int g2g_fail(g2g_diag *d, const char *fmt, ...) {
   if (d && !d->error[0]) {
@@ -157,34 +158,10 @@ int g2g_read_file(const char *path, char **data, size_t *len, g2g_diag *d) {
 }
 
 int g2g_parse_number(const char *s, size_t n, double *out) {
-  char tmp[64];
-  if (n == 0 || n >= sizeof tmp) return -1;
-  memcpy(tmp, s, n);
-  tmp[n] = '\0';
   /* strtod accepts "inf", "nan", hex and leading space; survey files have
    * none of these, so anything but [+-]digits[.digits][e[+-]digits] is
-   * refused. */
-  size_t k = 0;
-  if (tmp[k] == '+' || tmp[k] == '-') k++;
-  int digits = 0;
-  while (isdigit((unsigned char)tmp[k])) k++, digits++;
-  if (tmp[k] == '.') {
-    k++;
-    while (isdigit((unsigned char)tmp[k])) k++, digits++;
-  }
-  if (!digits) return -1;
-  if (tmp[k] == 'e' || tmp[k] == 'E') {
-    k++;
-    if (tmp[k] == '+' || tmp[k] == '-') k++;
-    if (!isdigit((unsigned char)tmp[k])) return -1;
-    while (isdigit((unsigned char)tmp[k])) k++;
-  }
-  if (tmp[k] != '\0') return -1;
-  errno = 0;
-  double v = strtod(tmp, NULL);
-  if (!isfinite(v)) return -1;
-  *out = v;
-  return 0;
+   * refused */
+  return tool_parse_number(s, n, out) == 0 ? 0 : -1;
 }
 
 const char *g2g_next_line(const char **pos, const char *end, size_t *len) {

@@ -15,7 +15,7 @@ extern "C" {
 #endif
 
 typedef struct {
-  char *tmp; /* reserved in the run's output set (tools/common/outset.h) */
+  char *tmp; /* reserved in the run's output set (tools/shared/outset.h) */
 } g2g_pending_file;
 
 typedef struct {

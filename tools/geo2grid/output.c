@@ -1,5 +1,5 @@
 /* Outputs under temporary names, put in place together at the end
- * (tools/common/outset.h). */
+ * (tools/shared/outset.h). */
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>

@@ -22,13 +22,13 @@ SKOG_LOG    := $(BUILD)/bin/skog-log
 BINS += $(SKOG_LOG)
 INSTALL_BIN += $(SKOG_LOG)
 
-$(SL_BUILD)/%.o: $(SL_DIR)/%.c $(SL_HDR) $(OUTSET_DIR)/outset.h
+$(SL_BUILD)/%.o: $(SL_DIR)/%.c $(SL_HDR) $(TOOLS_SHARED_HDR)
 	@mkdir -p $(@D)
-	$(CC) $(CPPFLAGS) -I$(SL_DIR) -I$(OUTSET_DIR) $(LCMTYPES_INC) $(CFLAGS_ALL) -c $< -o $@
+	$(CC) $(CPPFLAGS) -I$(SL_DIR) $(TOOLS_SHARED_INC) $(LCMTYPES_INC) $(CFLAGS_ALL) -c $< -o $@
 
-$(SKOG_LOG): $(SL_BUILD)/main.o $(SL_CORE_OBJ) $(OUTSET_OBJ) $(LCMTYPES_A)
+$(SKOG_LOG): $(SL_BUILD)/main.o $(SL_CORE_OBJ) $(TOOLS_SHARED_A) $(LCMTYPES_A)
 	@mkdir -p $(@D)
-	$(CC) $(LDFLAGS_ALL) -o $@ $(SL_BUILD)/main.o $(SL_CORE_OBJ) $(OUTSET_OBJ) $(LCMTYPES_A) $(LCM_LIBS) -lm
+	$(CC) $(LDFLAGS_ALL) -o $@ $(SL_BUILD)/main.o $(SL_CORE_OBJ) $(TOOLS_SHARED_A) $(LCMTYPES_A) $(LCM_LIBS) -lm
 
 # Unit tests of the reader and decoder (they encode with lcm-gen's C).
 $(BUILD)/tests/test_skog_log%: tests/unit/test_skog_log%.c tests/unit/test_util.h $(SL_CORE_OBJ) \

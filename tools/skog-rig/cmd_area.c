@@ -58,7 +58,7 @@ static void plot_area(FILE *g, const rig_common *c, const area_row *rows, size_t
   char title[400];
   snprintf(title, sizeof title, "skog-rig area: %s on flat ground", rig_basename(c->tyre_path));
   fputs("set title ", g);
-  rig_plot_quoted(g, title);
+  tool_gnuplot_quoted(g, title);
   fputs("\nset xlabel 'load [kN]'\nset ylabel 'contact area [m^2]'\nset y2label 'mean pressure [kPa]'\n"
         "set ytics nomirror\nset y2tics\nset grid\nset key bottom right\n"
         "plot $model using 1:2 with linespoints pt 7 ps 0.6 lw 2 title 'super-ellipse', "
@@ -69,7 +69,7 @@ static void plot_area(FILE *g, const rig_common *c, const area_row *rows, size_t
     char t[300];
     snprintf(t, sizeof t, "measured: %s", rig_basename(measured->name));
     fputs(", $measured using 1:2 with points pt 6 ps 1.3 lc rgb 'black' title ", g);
-    rig_plot_quoted(g, t);
+    tool_gnuplot_quoted(g, t);
   }
   fputc('\n', g);
 }

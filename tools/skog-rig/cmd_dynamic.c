@@ -60,7 +60,7 @@ static void plot_dynamic(FILE *g, const rig_common *c, const rig_dyn_sample *s, 
            rig_ground_name(c->ground.kind), c->ground.kind == RIG_GROUND_FLAT ? " ground" : "",
            speed);
   fputs("set multiplot layout 3,1 title ", g);
-  rig_plot_quoted(g, title);
+  tool_gnuplot_quoted(g, title);
   fputs("\nset grid\nset lmargin 10\nunset key\n"
         "set ylabel 'Fz [kN]'\nset format x ''\nplot $run using 1:2 with lines lw 2\n"
         "set ylabel 'Fx [kN]'\nplot $run using 1:3 with lines lw 2 lc rgb '#c03030'\n"

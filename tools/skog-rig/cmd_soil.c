@@ -115,7 +115,7 @@ static void plot_static(FILE *g, const rig_common *c, const char *soil, const so
   snprintf(title, sizeof title, "skog-rig static --soil: %s on %s", rig_basename(c->tyre_path),
            rig_basename(soil));
   fputs("set title ", g);
-  rig_plot_quoted(g, title);
+  tool_gnuplot_quoted(g, title);
   fputs("\nset xlabel 'load [kN]'\nset ylabel 'sinkage, deflection [mm]'\nset grid\nset key top left\n"
         "plot $rows using 1:2 with linespoints pt 7 lw 2 lc rgb '#8b4513' title 'sinkage (tyre)', "
         "$rows using 1:3 with linespoints pt 5 lw 2 lc rgb '#d2a060' title 'rut left (tyre)', "
@@ -218,7 +218,7 @@ static void plot_dynamic(FILE *g, const rig_common *c, const char *soil, const r
   snprintf(title, sizeof title, "skog-rig dynamic --soil: %s on %s, %.0f kN", rig_basename(c->tyre_path),
            rig_basename(soil), load / 1000);
   fputs("set title ", g);
-  rig_plot_quoted(g, title);
+  tool_gnuplot_quoted(g, title);
   fprintf(g, "\nset xlabel 'slip'\nset ylabel 'drawbar pull / load'\nset y2label 'sinkage, rut [mm]'\n"
              "set ytics nomirror\nset y2tics\nset grid\nset key bottom right\n"
              "plot $rows using 1:2 with linespoints pt 7 lw 2 lc rgb '#6020a0' title 'drawbar pull / load', "

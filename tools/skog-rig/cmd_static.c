@@ -7,7 +7,7 @@
 
 #include "rig_cli.h"
 #include "rig_commands.h"
-#include "rig_error.h"
+#include "tool_error.h"
 #include "rig_kinsol.h"
 #include "rig_press.h"
 #include "rig_rand.h"
@@ -84,7 +84,7 @@ static int plot_static(FILE *g, const rig_common *c, rig_press *press, const sta
   snprintf(title, sizeof title, "skog-rig static: %s on %s%s", rig_basename(c->tyre_path),
            rig_ground_name(c->ground.kind),
            c->ground.kind == RIG_GROUND_FLAT ? " ground" : "");
-  rig_plot_quoted(g, title);
+  tool_gnuplot_quoted(g, title);
   fputs("\nset xlabel 'deflection from first contact [mm]'\nset ylabel 'force on the hub [kN]'\n"
         "set grid\nset key top left\n",
         g);
@@ -99,7 +99,7 @@ static int plot_static(FILE *g, const rig_common *c, rig_press *press, const sta
     fputs(", $measured using 1:2 with points pt 6 ps 1.2 lc rgb 'black' title ", g);
     char t[300];
     snprintf(t, sizeof t, "Fz measured: %s", rig_basename(measured->name));
-    rig_plot_quoted(g, t);
+    tool_gnuplot_quoted(g, t);
     if (mx >= 0) fputs(", $measured using 1:3 with points pt 4 ps 1.2 lc rgb 'gray30' title 'Fx measured'", g);
   }
   fputc('\n', g);

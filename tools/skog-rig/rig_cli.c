@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "skog/skog.h"
+#include "tool_number.h"
 
 int rig_error(int code, const char *fmt, ...) {
   char msg[600];
@@ -30,12 +31,8 @@ const char *rig_option_value(int argc, char **argv, int *i) {
 }
 
 int rig_parse_double(const char *opt, const char *s, double *v) {
-  char *end;
-  errno = 0;
-  double x = strtod(s, &end);
-  if (end == s || *end != '\0' || errno == ERANGE || !isfinite(x))
-    return rig_error(RIG_EXIT_USAGE, "%s: '%.40s' is not a number", opt, s);
-  *v = x;
+  *v = 0; /* also on failure, so that no caller reads an unset number */
+  if (tool_option_number(s, v) != 0) return rig_error(RIG_EXIT_USAGE, "%s: '%.40s' is not a number", opt, s);
   return 0;
 }
 

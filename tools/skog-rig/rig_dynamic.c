@@ -36,7 +36,7 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
-#include "rig_error.h"
+#include "tool_error.h"
 
 typedef struct {
   const rig_dyn_config *cfg;
@@ -97,7 +97,7 @@ static int sync_point(rig *r, double t, const double *y, rig_dyn_sample *s, skog
   int rc = skog_tyre_step(r->tyre, r->ground, &w, r->cfg->sync_dt, &full);
   if (rc == SKOG_OK) rc = skog_tyre_step(r->radial, r->ground, &w, r->cfg->sync_dt, &rad);
   if (rc != SKOG_OK)
-    return rig_fail(err, rc, "tyre step failed at t = %g s, x = %g m (%s)", t, w.centre[0],
+    return tool_fail(err, rc, "tyre step failed at t = %g s, x = %g m (%s)", t, w.centre[0],
                     skog_strerror(rc));
   for (int a = 0; a < 3; a++) r->hold_f[a] = full.force[a] - rad.force[a];
   r->hold_my = full.moment[1] - rad.moment[1];
@@ -118,15 +118,15 @@ static int sync_point(rig *r, double t, const double *y, rig_dyn_sample *s, skog
 }
 
 static int check_config(const rig_dyn_config *c, skog_error *err) {
-  if (!(c->speed > 0 && c->speed <= 20)) return rig_fail(err, SKOG_ERANGE, "speed must be in (0, 20] m/s");
-  if (!(c->mass > 0) || !(c->load > 0)) return rig_fail(err, SKOG_ERANGE, "mass and load must be > 0");
-  if (c->spin_free && !(c->inertia > 0)) return rig_fail(err, SKOG_ERANGE, "inertia must be > 0");
-  if (!(c->k_susp >= 0 && c->c_susp >= 0)) return rig_fail(err, SKOG_ERANGE, "suspension spring and damper must be >= 0");
-  if (!(c->x_to > c->x_from)) return rig_fail(err, SKOG_ERANGE, "the run must go forward (--to > --from)");
-  if (!(c->sync_dt > 0 && c->sync_dt <= 0.01)) return rig_fail(err, SKOG_ERANGE, "sync step must be in (0, 0.01] s");
-  if (!(c->rtol >= 1e-12 && c->rtol <= 1e-2)) return rig_fail(err, SKOG_ERANGE, "rtol must be in [1e-12, 1e-2]");
+  if (!(c->speed > 0 && c->speed <= 20)) return tool_fail(err, SKOG_ERANGE, "speed must be in (0, 20] m/s");
+  if (!(c->mass > 0) || !(c->load > 0)) return tool_fail(err, SKOG_ERANGE, "mass and load must be > 0");
+  if (c->spin_free && !(c->inertia > 0)) return tool_fail(err, SKOG_ERANGE, "inertia must be > 0");
+  if (!(c->k_susp >= 0 && c->c_susp >= 0)) return tool_fail(err, SKOG_ERANGE, "suspension spring and damper must be >= 0");
+  if (!(c->x_to > c->x_from)) return tool_fail(err, SKOG_ERANGE, "the run must go forward (--to > --from)");
+  if (!(c->sync_dt > 0 && c->sync_dt <= 0.01)) return tool_fail(err, SKOG_ERANGE, "sync step must be in (0, 0.01] s");
+  if (!(c->rtol >= 1e-12 && c->rtol <= 1e-2)) return tool_fail(err, SKOG_ERANGE, "rtol must be in [1e-12, 1e-2]");
   double steps = (c->x_to - c->x_from) / c->speed / c->sync_dt;
-  if (steps > 5e7) return rig_fail(err, SKOG_ERANGE, "run too long: %.3g sync steps (at most 5e7)", steps);
+  if (steps > 5e7) return tool_fail(err, SKOG_ERANGE, "run too long: %.3g sync steps (at most 5e7)", steps);
   return SKOG_OK;
 }
 
@@ -166,12 +166,12 @@ int rig_dynamic_run(const skog_tyre_params *params, const skog_terrain *ground,
   size_t cap = (size_t)(nsync / every) + 2;
   out = malloc(cap * sizeof *out);
   if (!out) {
-    rc = rig_fail(err, SKOG_ENOMEM, "out of memory for %zu samples", cap);
+    rc = tool_fail(err, SKOG_ENOMEM, "out of memory for %zu samples", cap);
     goto done;
   }
 
   if (SUNContext_Create(NULL, &ctx) != 0) {
-    rc = rig_fail(err, SKOG_ENOMEM, "CVODE: no context");
+    rc = tool_fail(err, SKOG_ENOMEM, "CVODE: no context");
     goto done;
   }
   y = N_VNew_Serial(n, ctx);
@@ -180,7 +180,7 @@ int rig_dynamic_run(const skog_tyre_params *params, const skog_terrain *ground,
   LS = y && A ? SUNLinSol_Dense(y, A, ctx) : NULL;
   mem = CVodeCreate(CV_BDF, ctx);
   if (!y || !atol || !A || !LS || !mem) {
-    rc = rig_fail(err, SKOG_ENOMEM, "CVODE: out of memory");
+    rc = tool_fail(err, SKOG_ENOMEM, "CVODE: out of memory");
     goto done;
   }
   double *yd = N_VGetArrayPointer(y), *ad = N_VGetArrayPointer(atol);
@@ -202,7 +202,7 @@ int rig_dynamic_run(const skog_tyre_params *params, const skog_terrain *ground,
   if (flag == CV_SUCCESS) flag = CVodeSetMaxNumSteps(mem, 100000); /* per sync interval */
   if (flag == CV_SUCCESS) flag = CVodeSetMaxStep(mem, h);
   if (flag != CV_SUCCESS) {
-    rc = rig_fail(err, SKOG_EINVAL, "CVODE set-up failed (flag %d)", flag);
+    rc = tool_fail(err, SKOG_EINVAL, "CVODE set-up failed (flag %d)", flag);
     goto done;
   }
 
@@ -212,7 +212,7 @@ int rig_dynamic_run(const skog_tyre_params *params, const skog_terrain *ground,
     CVodeSetStopTime(mem, tn);
     flag = CVode(mem, tn, y, &t, CV_NORMAL);
     if (flag < 0) {
-      rc = rig_fail(err, SKOG_ERANGE, "CVODE failed at t = %.6g s (flag %d%s%s)", t, flag,
+      rc = tool_fail(err, SKOG_ERANGE, "CVODE failed at t = %.6g s (flag %d%s%s)", t, flag,
                     r.cvode_message[0] ? ": " : "", r.cvode_message);
       goto done;
     }

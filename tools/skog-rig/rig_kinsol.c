@@ -14,7 +14,7 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
-#include "rig_error.h"
+#include "tool_error.h"
 
 #define DELTA_SCALE 0.01 /* m: the unknown is delta / 1 cm, of order one */
 
@@ -50,14 +50,14 @@ static void quiet_handler(int code, const char *module, const char *function, ch
 static int kinsol_solve(problem *pb, double guess, double *delta, rig_equilibrium_info *info,
                         skog_error *err) {
   SUNContext ctx = NULL;
-  if (SUNContext_Create(NULL, &ctx) != 0) return rig_fail(err, SKOG_ENOMEM, "KINSOL: no context");
+  if (SUNContext_Create(NULL, &ctx) != 0) return tool_fail(err, SKOG_ENOMEM, "KINSOL: no context");
   N_Vector u = N_VNew_Serial(1, ctx), scale = N_VNew_Serial(1, ctx), cons = N_VNew_Serial(1, ctx);
   SUNMatrix J = SUNDenseMatrix(1, 1, ctx);
   SUNLinearSolver LS = u && J ? SUNLinSol_Dense(u, J, ctx) : NULL;
   void *mem = KINCreate(ctx);
   int rc = SKOG_OK;
   if (!u || !scale || !cons || !J || !LS || !mem) {
-    rc = rig_fail(err, SKOG_ENOMEM, "KINSOL: out of memory");
+    rc = tool_fail(err, SKOG_ENOMEM, "KINSOL: out of memory");
     goto out;
   }
   NV_Ith_S(u, 0) = guess / DELTA_SCALE;
@@ -73,7 +73,7 @@ static int kinsol_solve(problem *pb, double guess, double *delta, rig_equilibriu
   if (flag == KIN_SUCCESS) flag = KINSetNumMaxIters(mem, 60);
   if (flag == KIN_SUCCESS) flag = KINSetMaxSetupCalls(mem, 1); /* exact Newton */
   if (flag != KIN_SUCCESS) {
-    rc = rig_fail(err, SKOG_EINVAL, "KINSOL set-up failed (flag %d)", flag);
+    rc = tool_fail(err, SKOG_EINVAL, "KINSOL set-up failed (flag %d)", flag);
     goto out;
   }
   flag = KINSol(mem, u, KIN_LINESEARCH, scale, scale);

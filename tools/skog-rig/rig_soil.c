@@ -5,7 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "rig_error.h"
+#include "tool_error.h"
 
 #define BIN_H 0.01       /* m: node spacing */
 #define BIN_HALF_WIDTH 1 /* m either side of the wheel's plane */
@@ -26,7 +26,7 @@ int rig_soil_open(rig_soil *b, const char *path, double length, skog_error *err)
   double *z = calloc(nx * ny, sizeof *z); /* flat: the undisturbed surface at 0 */
   if (!z) {
     rig_soil_close(b);
-    return rig_fail(err, SKOG_ENOMEM, "out of memory for the soil bin");
+    return tool_fail(err, SKOG_ENOMEM, "out of memory for the soil bin");
   }
   skog_grid_desc d = SKOG_GRID_DESC_INIT;
   d.nx = nx, d.ny = ny, d.x0 = -1, d.y0 = -BIN_HALF_WIDTH, d.dx = d.dy = BIN_H, d.z = z;
@@ -57,9 +57,9 @@ static int step(rig_soil *b, skog_tyre *t, const skog_wheel_state *w, double dt,
   *o = (skog_tyre_output)SKOG_TYRE_OUTPUT_INIT;
   int rc = skog_tyre_step_soil(t, b->soil, w, dt, o);
   if (rc == SKOG_EUNSUPPORTED)
-    return rig_fail(err, rc, "--soil needs a tyre with the ring (INTERRADIAL_MODEL = 1)");
+    return tool_fail(err, rc, "--soil needs a tyre with the ring (INTERRADIAL_MODEL = 1)");
   if (rc != SKOG_OK)
-    return rig_fail(err, rc, "tyre step on the soil failed at x = %g m, hub height %g m (%s)",
+    return tool_fail(err, rc, "tyre step on the soil failed at x = %g m, hub height %g m (%s)",
                     w->centre[0], w->centre[2], skog_strerror(rc));
   return SKOG_OK;
 }
@@ -84,7 +84,7 @@ int rig_soil_press_to(rig_soil *b, skog_tyre *t, double r0, double load, double 
   int rc = rig_soil_press_at(b, t, lo, o, info, err);
   if (rc != SKOG_OK) return rc;
   if (o->force[2] < load)
-    return rig_fail(err, SKOG_ERANGE,
+    return tool_fail(err, SKOG_ERANGE,
                     "more than the tyre carries on this soil with its hub down to %.3g m (%.6g N)", lo,
                     o->force[2]);
   while (hi - lo > 1e-8) {
@@ -156,7 +156,7 @@ int rig_soil_roll_run(rig_soil *b, skog_tyre *t, double r0, double load, double 
     counted++;
   }
   out->steps = nsteps;
-  if (counted == 0) return rig_fail(err, SKOG_ERANGE, "the run is too short: no steps to average");
+  if (counted == 0) return tool_fail(err, SKOG_ERANGE, "the run is too short: no steps to average");
   const double inv = 1.0 / (double)counted;
   out->slip_tyre *= inv, out->fx *= inv, out->fz *= inv, out->my *= inv, out->sinkage *= inv;
   out->compaction_resistance *= inv, out->hub_z *= inv, out->deflection *= inv;

@@ -21,14 +21,14 @@ SKOG_SIM          := $(BUILD)/bin/skog-sim
 # tools/skog-track/build.mk sets the same; this file is read first
 SKOG_TRACK        := $(BUILD)/bin/skog-track
 SKOG_SIM_SRC      := $(sort $(wildcard tools/skog-sim/*.c))
-SKOG_SIM_OBJ      := $(patsubst tools/skog-sim/%.c,$(BUILD)/tools/skog-sim/%.o,$(SKOG_SIM_SRC)) $(OUTSET_OBJ)
+SKOG_SIM_OBJ      := $(patsubst tools/skog-sim/%.c,$(BUILD)/tools/skog-sim/%.o,$(SKOG_SIM_SRC))
 SKOG_SIM_CORE_OBJ := $(filter-out $(BUILD)/tools/skog-sim/main.o,$(SKOG_SIM_OBJ))
 SKOG_SIM_HDR      := $(wildcard tools/skog-sim/*.h) plugins/ode/skog_ode.h plugins/ode/skog_ode_heightfield.h \
-                     $(OUTSET_DIR)/outset.h $(LIB_HDR)
+                     $(TOOLS_SHARED_HDR) $(LIB_HDR)
 SKOG_SIM_ODE_LIBS := $(or $(ODE_PLUGIN_LIBS),$(shell pkg-config --libs ode 2>/dev/null),-lode)
-SKOG_SIM_CFLAGS   := -Itools/skog-sim -I$(OUTSET_DIR) -Iplugins/ode $(shell pkg-config --cflags ode 2>/dev/null) \
+SKOG_SIM_CFLAGS   := -Itools/skog-sim $(TOOLS_SHARED_INC) $(LIB_TEXT_INC) -Iplugins/ode $(shell pkg-config --cflags ode 2>/dev/null) \
                      $(SKOG_SIM_TEL_CFLAGS)
-SKOG_SIM_LIBS     := $(SKOG_SIM_TEL_LIBS) -L$(BUILD)/lib -lskog $(SKOG_SIM_ODE_LIBS) -ldl -lm
+SKOG_SIM_LIBS     := $(SKOG_SIM_TEL_LIBS) $(TOOLS_SHARED_A) -L$(BUILD)/lib -lskog $(SKOG_SIM_ODE_LIBS) -ldl -lm
 # The plug-in skog-sim finds beside itself (../lib), when it is built.
 SKOG_SIM_PLUGIN   := $(or $(SKOG_ODE_SO),$(BUILD)/lib/libskog_ode.so)
 
@@ -39,14 +39,14 @@ $(BUILD)/tools/skog-sim/%.o: tools/skog-sim/%.c $(SKOG_SIM_HDR)
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) $(SKOG_SIM_CFLAGS) $(CFLAGS_ALL) -c $< -o $@
 
-$(SKOG_SIM): $(SKOG_SIM_OBJ) $(BUILD)/lib/libskog.so $(SKOG_SIM_TEL_DEPS)
+$(SKOG_SIM): $(SKOG_SIM_OBJ) $(BUILD)/lib/libskog.so $(TOOLS_SHARED_A) $(SKOG_SIM_TEL_DEPS)
 	@mkdir -p $(@D)
 	$(CC) $(LDFLAGS_ALL) -o $@ $(SKOG_SIM_OBJ) $(SKOG_SIM_LIBS) -Wl,-rpath,'$$ORIGIN/../lib'
 
 # The unit test links skog-sim's core (all but main.c) and finds the
 # plug-in by its absolute path; this rule wins over the generic test rule.
 $(BUILD)/tests/test_forwarder: tests/unit/test_forwarder.c tests/unit/test_util.h $(SKOG_SIM_CORE_OBJ) \
-                               $(BUILD)/lib/libskog.so $(SKOG_SIM_TEL_DEPS)
+                               $(BUILD)/lib/libskog.so $(TOOLS_SHARED_A) $(SKOG_SIM_TEL_DEPS)
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) $(SKOG_SIM_CFLAGS) $(CFLAGS_ALL) \
 	  -DFORWARDER_PLUGIN='"$(abspath $(SKOG_SIM_PLUGIN))"' -DFORWARDER_TOP='"$(abspath .)"' \
@@ -94,7 +94,7 @@ run-forwarder-demo: $(SKOG_SIM) $(SKOG_SIM_PLUGIN) $(FORWARDER_TRACK)
 # The bench (make bench runs every $(BUILD)/bench/bench_*): links the core
 # like the unit test; the track is track 5 when it is there at run time,
 # else the bench makes the stony demo track with skog-track.
-$(BUILD)/bench/bench_forwarder: tests/bench/bench_forwarder.c $(SKOG_SIM_CORE_OBJ) $(BUILD)/lib/libskog.so \
+$(BUILD)/bench/bench_forwarder: tests/bench/bench_forwarder.c $(SKOG_SIM_CORE_OBJ) $(BUILD)/lib/libskog.so $(TOOLS_SHARED_A) \
                                 $(SKOG_TRACK) $(SKOG_SIM_TEL_DEPS)
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) $(SKOG_SIM_CFLAGS) $(CFLAGS_ALL) \

@@ -13,38 +13,14 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define DEG (3.14159265358979323846 / 180.0)
+#include "tir_text.h"
+#include "tool_error.h"
+#include "tool_util.h"
+
+#define DEG (TOOL_PI / 180.0)
 
 /* --- messages ---------------------------------------------------------------- */
 
-#if defined(__GNUC__)
-__attribute__((format(printf, 3, 4)))
-#endif
-static int mc_fail(skog_error *err, int code, const char *fmt, ...) {
-  if (err) {
-    va_list ap;
-    err->code = code;
-    va_start(ap, fmt);
-    vsnprintf(err->message, sizeof err->message, fmt, ap);
-    va_end(ap);
-  }
-  return code;
-}
-
-/* A printable, bounded copy of untrusted text for a message. */
-static void printable(char *dst, size_t cap, const char *s, size_t n) {
-  size_t j = 0;
-  for (size_t i = 0; i < n && j + 4 < cap; i++) {
-    if (i == 40) {
-      memcpy(dst + j, "...", 3);
-      j += 3;
-      break;
-    }
-    unsigned char c = (unsigned char)s[i];
-    dst[j++] = (c >= 0x20 && c < 0x7f) ? (char)c : '?';
-  }
-  dst[j] = '\0';
-}
 
 /* --- section kinds and their keys -------------------------------------------- */
 
@@ -176,46 +152,23 @@ static int at(reader *r, unsigned line, const section *s, const char *key, int c
     else
       snprintf(where, sizeof where, "[%s]: ", section_kind[s->kind]);
   }
-  return mc_fail(r->err, code, "%s:%u: %s%s%s%s", r->name, line, where, key ? key : "",
+  return tool_fail(r->err, code, "%s:%u: %s%s%s%s", r->name, line, where, key ? key : "",
                  key ? ": " : "", what);
 }
 
-static int is_space(char c) { return c == ' ' || c == '\t' || c == '\r'; }
-static int is_name_start(char c) {
-  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_';
-}
-static int is_name_char(char c) { return is_name_start(c) || (c >= '0' && c <= '9') || c == '-'; }
-static int is_digit(char c) { return c >= '0' && c <= '9'; }
+/* A lone CR inside a line is a blank too (a CRLF's is cut by sk_tir_next_line). */
+static int is_space(char c) { return sk_tir_is_space(c) || c == '\r'; }
+/* A machine's names may also hold '-' (the tyre file's may not). */
+static int is_name_char(char c) { return sk_tir_is_name_char(c) || c == '-'; }
 
 static const char *skip_space(const char *p, const char *end) {
   while (p < end && is_space(*p)) p++;
   return p;
 }
 
-/* [+-] (digits [. digits] | . digits) [(e|E) [+-] digits]. */
-static size_t number_length(const char *s, const char *end) {
-  const char *p = s;
-  size_t digits = 0;
-  if (p < end && (*p == '+' || *p == '-')) p++;
-  while (p < end && is_digit(*p)) p++, digits++;
-  if (p < end && *p == '.') {
-    p++;
-    while (p < end && is_digit(*p)) p++, digits++;
-  }
-  if (digits == 0) return 0;
-  if (p < end && (*p == 'e' || *p == 'E')) {
-    const char *q = p + 1;
-    if (q < end && (*q == '+' || *q == '-')) q++;
-    if (q >= end || !is_digit(*q)) return 0;
-    while (q < end && is_digit(*q)) q++;
-    p = q;
-  }
-  return (size_t)(p - s);
-}
-
 /* A name token at p: its length, 0 if none or too long. */
 static size_t name_length(const char *p, const char *end) {
-  if (p >= end || !is_name_start(*p)) return 0;
+  if (p >= end || !sk_tir_is_name_start(*p)) return 0;
   const char *q = p;
   while (q < end && is_name_char(*q)) q++;
   size_t n = (size_t)(q - p);
@@ -257,22 +210,18 @@ static int parse_value(reader *r, section *s, unsigned line, const key_def *kd, 
     case V_NUM: {
       for (int i = 0; i < kd->n; i++) {
         p = skip_space(p, end);
-        size_t n = number_length(p, end);
-        if (n == 0 || n > 64 || (p + n < end && !is_space(p[n]))) {
-          if (p >= end)
-            return at(r, line, s, kd->key, SKOG_EFORMAT, "expected %d number%s, got %d", kd->n,
-                      kd->n > 1 ? "s" : "", i);
-          size_t m = 0;
-          while (p + m < end && !is_space(p[m])) m++;
-          printable(shown, sizeof shown, p, m);
+        if (p >= end)
+          return at(r, line, s, kd->key, SKOG_EFORMAT, "expected %d number%s, got %d", kd->n,
+                    kd->n > 1 ? "s" : "", i);
+        size_t n = 0;
+        while (p + n < end && !is_space(p[n])) n++;
+        if (n > 64 || !sk_tir_number_syntax(p, n)) {
+          sk_tir_printable(shown, sizeof shown, p, n);
           return at(r, line, s, kd->key, SKOG_EFORMAT, "'%s' is not a number", shown);
         }
-        char buf[72];
-        memcpy(buf, p, n);
-        buf[n] = '\0';
-        double v = strtod(buf, NULL);
+        double v = sk_tir_parse_number(p, n);
         if (!isfinite(v) || v < kd->min || v > kd->max)
-          return at(r, line, s, kd->key, SKOG_ERANGE, "%s is out of range [%g, %g]%s%s", buf,
+          return at(r, line, s, kd->key, SKOG_ERANGE, "%.*s is out of range [%g, %g]%s%s", (int)n, p,
                     kd->min, kd->max, kd->unit[0] ? " " : "", kd->unit);
         s->num[ki][i] = v;
         p += n;
@@ -296,7 +245,7 @@ static int parse_value(reader *r, section *s, unsigned line, const key_def *kd, 
           while (p + m < end && !is_space(p[m])) m++;
           if (m == 0)
             return at(r, line, s, kd->key, SKOG_EFORMAT, "expected %s", count == 2 ? "two names" : "a name");
-          printable(shown, sizeof shown, p, m);
+          sk_tir_printable(shown, sizeof shown, p, m);
           return at(r, line, s, kd->key, SKOG_EFORMAT,
                     "'%s' is not a name (a letter or _, then letters, digits, _ or -, at most %d)",
                     shown, MC_NAME_MAX - 1);
@@ -569,31 +518,31 @@ static int find_root(int *parent, int i) {
 
 static int resolve(reader *r) {
   mc_machine *m = r->m;
-  if (m->nparts == 0) return mc_fail(r->err, SKOG_EFORMAT, "%s: no [part] section", r->name);
-  if (m->nwheels == 0) return mc_fail(r->err, SKOG_EFORMAT, "%s: no [wheel] section", r->name);
+  if (m->nparts == 0) return tool_fail(r->err, SKOG_EFORMAT, "%s: no [part] section", r->name);
+  if (m->nwheels == 0) return tool_fail(r->err, SKOG_EFORMAT, "%s: no [wheel] section", r->name);
   if (!r->seen_single[S_DRIVELINE])
-    return mc_fail(r->err, SKOG_EFORMAT, "%s: no [driveline] section", r->name);
+    return tool_fail(r->err, SKOG_EFORMAT, "%s: no [driveline] section", r->name);
   /* names: unique across parts and wheels (both become bodies), and joints */
   for (int i = 0; i < m->nparts; i++) {
     for (int k = 0; k < i; k++)
       if (strcmp(m->parts[i].name, m->parts[k].name) == 0)
-        return mc_fail(r->err, SKOG_EFORMAT, "%s:%u: [part %s]: name already used on line %u",
+        return tool_fail(r->err, SKOG_EFORMAT, "%s:%u: [part %s]: name already used on line %u",
                        r->name, m->parts[i].line, m->parts[i].name, m->parts[k].line);
   }
   for (int i = 0; i < m->nwheels; i++) {
     int p = mc_find_part(m, m->wheels[i].name);
     if (p >= 0)
-      return mc_fail(r->err, SKOG_EFORMAT, "%s:%u: [wheel %s]: name already used by the part on line %u",
+      return tool_fail(r->err, SKOG_EFORMAT, "%s:%u: [wheel %s]: name already used by the part on line %u",
                      r->name, m->wheels[i].line, m->wheels[i].name, m->parts[p].line);
     for (int k = 0; k < i; k++)
       if (strcmp(m->wheels[i].name, m->wheels[k].name) == 0)
-        return mc_fail(r->err, SKOG_EFORMAT, "%s:%u: [wheel %s]: name already used on line %u",
+        return tool_fail(r->err, SKOG_EFORMAT, "%s:%u: [wheel %s]: name already used on line %u",
                        r->name, m->wheels[i].line, m->wheels[i].name, m->wheels[k].line);
   }
   for (int i = 0; i < m->njoints; i++)
     for (int k = 0; k < i; k++)
       if (strcmp(m->joints[i].name, m->joints[k].name) == 0)
-        return mc_fail(r->err, SKOG_EFORMAT, "%s:%u: [joint %s]: name already used on line %u",
+        return tool_fail(r->err, SKOG_EFORMAT, "%s:%u: [joint %s]: name already used on line %u",
                        r->name, m->joints[i].line, m->joints[i].name, m->joints[k].line);
   /* joints' parts */
   int kp = key_index(S_JOINT, "parts");
@@ -603,29 +552,29 @@ static int resolve(reader *r) {
     for (int k = 0; k < 2; k++) {
       j->part[k] = mc_find_part(m, r->joint_parts[i][k]);
       if (j->part[k] < 0)
-        return mc_fail(r->err, SKOG_EKEY, "%s:%u: [joint %s]: parts: no part named '%s'%s", r->name,
+        return tool_fail(r->err, SKOG_EKEY, "%s:%u: [joint %s]: parts: no part named '%s'%s", r->name,
                        line, j->name, r->joint_parts[i][k],
                        mc_find_wheel(m, r->joint_parts[i][k]) >= 0
                            ? " (a wheel turns on its carrier; it takes no joint)"
                            : "");
     }
     if (j->part[0] == j->part[1])
-      return mc_fail(r->err, SKOG_EFORMAT, "%s:%u: [joint %s]: parts: a part joined to itself",
+      return tool_fail(r->err, SKOG_EFORMAT, "%s:%u: [joint %s]: parts: a part joined to itself",
                      r->name, line, j->name);
   }
   for (int i = 0; i < m->nwheels; i++) {
     m->wheels[i].carrier = mc_find_part(m, r->wheel_carrier[i]);
     if (m->wheels[i].carrier < 0)
-      return mc_fail(r->err, SKOG_EKEY, "%s:%u: [wheel %s]: carrier: no part named '%s'", r->name,
+      return tool_fail(r->err, SKOG_EKEY, "%s:%u: [wheel %s]: carrier: no part named '%s'", r->name,
                      r->wheel_carrier_line[i], m->wheels[i].name, r->wheel_carrier[i]);
   }
   if (m->steering.present) {
     m->steering.joint = mc_find_joint(m, r->steering_joint);
     if (m->steering.joint < 0)
-      return mc_fail(r->err, SKOG_EKEY, "%s:%u: [steering]: joint: no joint named '%s'", r->name,
+      return tool_fail(r->err, SKOG_EKEY, "%s:%u: [steering]: joint: no joint named '%s'", r->name,
                      r->steering_joint_line, r->steering_joint);
     if (m->joints[m->steering.joint].type != MC_JOINT_UNIVERSAL)
-      return mc_fail(r->err, SKOG_EFORMAT,
+      return tool_fail(r->err, SKOG_EFORMAT,
                      "%s:%u: [steering]: joint: '%s' is not a universal joint (its first axis steers, "
                      "its second rolls)",
                      r->name, r->steering_joint_line, r->steering_joint);
@@ -633,7 +582,7 @@ static int resolve(reader *r) {
   if (m->payload.present) {
     m->payload.part = mc_find_part(m, r->payload_part);
     if (m->payload.part < 0)
-      return mc_fail(r->err, SKOG_EKEY, "%s:%u: [payload]: part: no part named '%s'", r->name,
+      return tool_fail(r->err, SKOG_EKEY, "%s:%u: [payload]: part: no part named '%s'", r->name,
                      r->payload_part_line, r->payload_part);
   }
   /* topology: fixed joints merge parts into bodies; the other joints and
@@ -645,7 +594,7 @@ static int resolve(reader *r) {
     if (j->type != MC_JOINT_FIXED) continue;
     int a = find_root(parent, j->part[0]), b = find_root(parent, j->part[1]);
     if (a == b)
-      return mc_fail(r->err, SKOG_EFORMAT,
+      return tool_fail(r->err, SKOG_EFORMAT,
                      "%s:%u: [joint %s]: parts: '%s' and '%s' are already fixed together", r->name,
                      r->joint_key_line[i][kp], j->name, m->parts[j->part[0]].name, m->parts[j->part[1]].name);
     parent[a < b ? b : a] = a < b ? a : b;
@@ -659,7 +608,7 @@ static int resolve(reader *r) {
     int a = find_root(tree, find_root(parent, j->part[0]));
     int b = find_root(tree, find_root(parent, j->part[1]));
     if (a == b)
-      return mc_fail(r->err, SKOG_EFORMAT,
+      return tool_fail(r->err, SKOG_EFORMAT,
                      "%s:%u: [joint %s]: parts: '%s' and '%s' are already joined: the joint would "
                      "close a loop",
                      r->name, r->joint_key_line[i][kp], j->name, m->parts[j->part[0]].name, m->parts[j->part[1]].name);
@@ -667,7 +616,7 @@ static int resolve(reader *r) {
   }
   for (int i = 0; i < m->nparts; i++)
     if (find_root(tree, find_root(parent, i)) != find_root(tree, find_root(parent, 0)))
-      return mc_fail(r->err, SKOG_EFORMAT,
+      return tool_fail(r->err, SKOG_EFORMAT,
                      "%s:%u: [part %s]: not joined to '%s' by any chain of joints", r->name,
                      m->parts[i].line, m->parts[i].name, m->parts[0].name);
   return SKOG_OK;
@@ -690,7 +639,7 @@ static int parse_header(reader *r, unsigned line, const char *p, const char *end
   if (kind < 0) {
     size_t m = 0;
     while (a + m < q && !is_space(a[m])) m++;
-    printable(shown, sizeof shown, a, m);
+    sk_tir_printable(shown, sizeof shown, a, m);
     return at(r, line, NULL, NULL, SKOG_EFORMAT,
               "'[%s': unknown section (machine, part, joint, wheel, driveline, steering, payload)", shown);
   }
@@ -723,29 +672,29 @@ static int parse_header(reader *r, unsigned line, const char *p, const char *end
 }
 
 int mc_parse(const char *text, size_t size, const char *name, mc_machine *out, skog_error *err) {
-  if (err) err->code = 0, err->message[0] = '\0';
-  if (!out) return mc_fail(err, SKOG_EINVAL, "out is NULL");
+  tool_clear_error(err);
+  if (!out) return tool_fail(err, SKOG_EINVAL, "out is NULL");
   if (!name) name = "(machine)";
   memset(out, 0, sizeof *out);
   snprintf(out->source, sizeof out->source, "%s", name);
   out->gravity = 9.81;
   snprintf(out->name, sizeof out->name, "machine");
-  if (!text && size) return mc_fail(err, SKOG_EINVAL, "text is NULL");
+  if (!text && size) return tool_fail(err, SKOG_EINVAL, "text is NULL");
   if (size > MC_MAX_FILE)
-    return mc_fail(err, SKOG_ERANGE, "%s: larger than %u bytes: not a machine file", name, MC_MAX_FILE);
+    return tool_fail(err, SKOG_ERANGE, "%s: larger than %u bytes: not a machine file", name, MC_MAX_FILE);
   reader *r = calloc(1, sizeof *r);
   section *s = calloc(1, sizeof *s);
   if (!r || !s) {
     free(r), free(s);
-    return mc_fail(err, SKOG_ENOMEM, "out of memory");
+    return tool_fail(err, SKOG_ENOMEM, "out of memory");
   }
   r->name = name, r->err = err, r->m = out;
   int rc = SKOG_OK, have_section = 0, seen_tag = 0;
   unsigned line = 0;
-  const char *p = text, *end = text + size;
-  while (p < end && rc == SKOG_OK) {
-    const char *eol = memchr(p, '\n', (size_t)(end - p));
-    const char *le = eol ? eol : end;
+  size_t pos = 0, len;
+  const char *p;
+  while (rc == SKOG_OK && sk_tir_next_line(text, size, &pos, &p, &len)) {
+    const char *le = p + len;
     line++;
     if ((size_t)(le - p) > MC_MAX_LINE) {
       rc = at(r, line, NULL, NULL, SKOG_EFORMAT, "line longer than %d bytes", MC_MAX_LINE);
@@ -764,7 +713,6 @@ int mc_parse(const char *text, size_t size, const char *name, mc_machine *out, s
     }
     const char *a = skip_space(p, ce), *b = ce;
     while (b > a && is_space(b[-1])) b--;
-    p = eol ? eol + 1 : end;
     if (a == b) continue;
     if (!seen_tag) {
       static const char tag[] = "skog-machine";
@@ -776,7 +724,7 @@ int mc_parse(const char *text, size_t size, const char *name, mc_machine *out, s
       }
       if (!(b - v == 1 && *v == '1')) {
         char shown[64];
-        printable(shown, sizeof shown, v, (size_t)(b - v));
+        sk_tir_printable(shown, sizeof shown, v, (size_t)(b - v));
         rc = at(r, line, NULL, NULL, SKOG_EUNSUPPORTED, "format version '%s' is not served (1 is)", shown);
         break;
       }
@@ -795,19 +743,19 @@ int mc_parse(const char *text, size_t size, const char *name, mc_machine *out, s
     const char *eq = skip_space(a + kn, b);
     char shown[64];
     if (kn == 0 || eq >= b || *eq != '=') {
-      printable(shown, sizeof shown, a, (size_t)(b - a));
+      sk_tir_printable(shown, sizeof shown, a, (size_t)(b - a));
       rc = at(r, line, have_section ? s : NULL, NULL, SKOG_EFORMAT, "'%s': expected key = value", shown);
       break;
     }
     if (!have_section) {
-      printable(shown, sizeof shown, a, kn);
+      sk_tir_printable(shown, sizeof shown, a, kn);
       rc = at(r, line, NULL, shown, SKOG_EFORMAT, "key before the first [section]");
       break;
     }
     size_t ki;
     const key_def *kd = find_key(s->kind, a, kn, &ki);
     if (!kd) {
-      printable(shown, sizeof shown, a, kn);
+      sk_tir_printable(shown, sizeof shown, a, kn);
       rc = at(r, line, s, shown, SKOG_EKEY, "unknown key");
       break;
     }
@@ -819,7 +767,7 @@ int mc_parse(const char *text, size_t size, const char *name, mc_machine *out, s
     rc = parse_value(r, s, line, kd, ki, eq + 1, b);
   }
   if (rc == SKOG_OK && !seen_tag)
-    rc = mc_fail(err, SKOG_EFORMAT, "%s: empty: expected 'skog-machine 1'", name);
+    rc = tool_fail(err, SKOG_EFORMAT, "%s: empty: expected 'skog-machine 1'", name);
   if (rc == SKOG_OK && have_section) rc = finish_section(r, s);
   if (rc == SKOG_OK) rc = resolve(r);
   free(r);
@@ -829,26 +777,15 @@ int mc_parse(const char *text, size_t size, const char *name, mc_machine *out, s
 }
 
 int mc_load(const char *path, mc_machine *out, skog_error *err) {
-  if (!out) return mc_fail(err, SKOG_EINVAL, "out is NULL");
+  if (!out) return tool_fail(err, SKOG_EINVAL, "out is NULL");
   memset(out, 0, sizeof *out);
-  if (!path) return mc_fail(err, SKOG_EINVAL, "path is NULL");
-  FILE *f = fopen(path, "rb");
-  if (!f) return mc_fail(err, SKOG_EIO, "%s: cannot open", path);
-  char *buf = malloc(MC_MAX_FILE + 1);
-  if (!buf) {
-    fclose(f);
-    return mc_fail(err, SKOG_ENOMEM, "out of memory");
-  }
-  size_t n = fread(buf, 1, MC_MAX_FILE + 1, f);
-  int bad = ferror(f);
-  fclose(f);
-  int rc;
-  if (bad)
-    rc = mc_fail(err, SKOG_EIO, "%s: read error", path);
-  else if (n > MC_MAX_FILE)
-    rc = mc_fail(err, SKOG_ERANGE, "%s: larger than %u bytes: not a machine file", path, MC_MAX_FILE);
-  else
-    rc = mc_parse(buf, n, path, out, err);
+  if (!path) return tool_fail(err, SKOG_EINVAL, "path is NULL");
+  char *buf;
+  size_t n;
+  /* one byte over the limit read, so that mc_parse names the limit */
+  int rc = sk_tir_read_file(path, MC_MAX_FILE + 1, "machine file", &buf, &n, err);
+  if (rc != SKOG_OK) return rc;
+  rc = mc_parse(buf, n, path, out, err);
   free(buf);
   return rc;
 }

@@ -12,6 +12,7 @@
 #include "outset.h"
 #include "run.h"
 #include "sim.h"
+#include "tool_number.h"
 #include "tool_util.h"
 
 
@@ -86,12 +87,10 @@ static void ode_message(int num, const char *msg, va_list ap) {
 }
 
 static double number(const char *opt, const char *v) {
-  char *end;
-  errno = 0;
-  double x = strtod(v, &end);
-  if (end == v || *end != '\0') die(2, "%s: '%s' is not a number", opt, v);
-  /* an underflow (1e-320) is a number, as small as it looks; an overflow is not finite */
-  if (!isfinite(x) || (errno == ERANGE && fabs(x) > 1)) die(2, "%s: '%.40s' is not a finite number", opt, v);
+  double x;
+  int rc = tool_option_number(v, &x);
+  if (rc == -1) die(2, "%s: '%s' is not a number", opt, v);
+  if (rc == -2) die(2, "%s: '%.40s' is not a finite number", opt, v);
   return x;
 }
 

@@ -1,53 +1,17 @@
 /* The bogie angle plots (the report's Fig. 52-55): the front and the rear
  * bogies' left and right arm angles against distance, drawn by gnuplot
  * into PNGs that appear only when complete. */
-#include <errno.h>
-#include <fcntl.h>
-#include <spawn.h>
 #include <stdio.h>
 #include <string.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "outset.h"
 #include "run.h"
 #include "sim_internal.h"
-
-extern char **environ;
+#include "tool_error.h"
+#include "tool_gnuplot.h"
 
 static int fail(skog_error *err, int code, const char *what, const char *path) {
-  if (err) {
-    err->code = code;
-    snprintf(err->message, sizeof err->message, "--plot: %.80s%s%.150s", what, path ? ": " : "", path ? path : "");
-  }
-  return code;
-}
-
-/* Runs gnuplot with one argument; 0 when it exits 0. */
-static int gnuplot(const char *arg) {
-  pid_t pid;
-  char *argv[] = {"gnuplot", (char *)arg, NULL};
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0); /* our error is one line */
-  int rc = posix_spawnp(&pid, "gnuplot", &fa, NULL, argv, environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) return -1;
-  int status;
-  while (waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) return -1;
-  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? 0 : -1;
-}
-
-/* gnuplot's strings are single-quoted; a quote in a path is doubled. */
-static void quoted(FILE *f, const char *s) {
-  fputc('\'', f);
-  for (; *s; s++) {
-    if (*s == '\'') fputc('\'', f);
-    fputc(*s, f);
-  }
-  fputc('\'', f);
+  return tool_fail(err, code, "--plot: %.80s%s%.150s", what, path ? ": " : "", path ? path : "");
 }
 
 static int one_plot(const sim *s, const sim_config *cfg, const run_result *r, const char *prefix,
@@ -83,7 +47,7 @@ static int one_plot(const sim *s, const sim_config *cfg, const run_result *r, co
     fputc('\n', d);
   }
   fprintf(g, "set terminal pngcairo size 1000,480 font 'sans,11' noenhanced\nset output ");
-  quoted(g, tmp_png);
+  tool_gnuplot_quoted(g, tmp_png);
   double kpa = 0;
   skog_tyre_params_get(s->tyre[0], "INFLATION_PRESSURE", &kpa);
   fprintf(g, "\nset title \"Bogie angles, %s bogie: %s, %.0f kPa tyres, payload %.0f kg, %.2f m/s, contact %s\" noenhanced\n",
@@ -93,7 +57,7 @@ static int one_plot(const sim *s, const sim_config *cfg, const run_result *r, co
              "set key below horizontal\nset autoscale xfix\nplot ");
   for (int c = 0; c < n; c++) {
     fprintf(g, "%s", c ? ", " : "");
-    quoted(g, data);
+    tool_gnuplot_quoted(g, data);
     fprintf(g, " using 1:%d with lines lw 2 title '%s'", c + 2, r->angles.name[cols[c]]);
   }
   fputc('\n', g);
@@ -104,7 +68,7 @@ static int one_plot(const sim *s, const sim_config *cfg, const run_result *r, co
     rc = fail(err, SKOG_EIO, "cannot write beside", png);
     goto out;
   }
-  if (gnuplot(script) != 0) {
+  if (tool_gnuplot(script) != 0) {
     rc = fail(err, SKOG_EIO, "gnuplot failed (is gnuplot with pngcairo installed?) for", png);
     goto out;
   }
@@ -117,7 +81,7 @@ out:
 }
 
 int run_plot_check(skog_error *err) {
-  if (gnuplot("--version") != 0) return fail(err, SKOG_EUNSUPPORTED, "gnuplot cannot be run (is it installed?)", NULL);
+  if (tool_gnuplot("--version") != 0) return fail(err, SKOG_EUNSUPPORTED, "gnuplot cannot be run (is it installed?)", NULL);
   return SKOG_OK;
 }
 
@@ -158,16 +122,16 @@ int run_rut_png(const sim *s, const run_result *r, const char *png, skog_error *
   }
   if (g) {
     fprintf(g, "set terminal pngcairo size 1200,500\nset output ");
-    quoted(g, tmp_png);
+    tool_gnuplot_quoted(g, tmp_png);
     fprintf(g, "\nset title 'rut depth (mm)'\nset xlabel 'x (m)'\nset ylabel 'y (m)'\n"
                "set size ratio -1\nset palette defined (0 'white', 1 'yellow', 2 'red', 3 'black')\n"
                "plot ");
-    quoted(g, data);
+    tool_gnuplot_quoted(g, data);
     fprintf(g, " using 1:2:3 with image notitle\n");
   }
   if (d && fclose(d) != 0 && rc == SKOG_OK) rc = fail(err, SKOG_EIO, "cannot write", data);
   if (g && fclose(g) != 0 && rc == SKOG_OK) rc = fail(err, SKOG_EIO, "cannot write", script);
-  if (rc == SKOG_OK && gnuplot(script) != 0)
+  if (rc == SKOG_OK && tool_gnuplot(script) != 0)
     rc = fail(err, SKOG_EIO, "gnuplot failed (is gnuplot with pngcairo installed?) for", png);
   outset_drop(data);
   outset_drop(script);

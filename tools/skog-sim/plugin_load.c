@@ -9,20 +9,8 @@
 #include <unistd.h>
 
 #include "sim_internal.h"
+#include "tool_error.h"
 
-#if defined(__GNUC__)
-__attribute__((format(printf, 3, 4)))
-#endif
-static int set_err(skog_error *err, int code, const char *fmt, ...) {
-  if (err) {
-    va_list ap;
-    va_start(ap, fmt);
-    err->code = code;
-    vsnprintf(err->message, sizeof err->message, fmt, ap); /* a long path is cut, not overrun */
-    va_end(ap);
-  }
-  return code;
-}
 
 /* <folder of this executable>/../lib/libskog_ode.so, where make puts it. */
 static int beside_binary(char *buf, size_t cap) {
@@ -46,7 +34,7 @@ int sim_plugin_load(sim_plugin *p, const char *path, skog_error *err) {
   p->handle = dlopen(tried, RTLD_NOW | RTLD_LOCAL);
   if (!p->handle) {
     const char *why = dlerror();
-    return set_err(err, SKOG_EIO,
+    return tool_fail(err, SKOG_EIO,
                    "cannot load the ODE plug-in %s: %s (give --plugin PATH or SKOG_ODE_PLUGIN)",
                    tried, why ? why : "unknown error");
   }
@@ -54,7 +42,7 @@ int sim_plugin_load(sim_plugin *p, const char *path, skog_error *err) {
   *(void **)&entry = dlsym(p->handle, SKOG_ODE_ENTRY_SYMBOL); /* POSIX's way to a function pointer */
   if (!entry) {
     sim_plugin_unload(p);
-    return set_err(err, SKOG_EUNSUPPORTED, "%s: no symbol %s: not a Skog ODE plug-in", tried,
+    return tool_fail(err, SKOG_EUNSUPPORTED, "%s: no symbol %s: not a Skog ODE plug-in", tried,
                    SKOG_ODE_ENTRY_SYMBOL);
   }
   p->api = entry(SKOG_ODE_ABI_VERSION);
@@ -62,7 +50,7 @@ int sim_plugin_load(sim_plugin *p, const char *path, skog_error *err) {
     sim_plugin_unload(p);
     char abi[16];
     snprintf(abi, sizeof abi, "%d", SKOG_ODE_ABI_VERSION);
-    return set_err(err, SKOG_EUNSUPPORTED, "%s does not serve plug-in ABI %s", tried, abi);
+    return tool_fail(err, SKOG_EUNSUPPORTED, "%s does not serve plug-in ABI %s", tried, abi);
   }
   return SKOG_OK;
 }

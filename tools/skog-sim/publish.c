@@ -11,14 +11,10 @@
 
 #include "outset.h"
 #include "sim_internal.h"
+#include "tool_error.h"
 
 static int fail(skog_error *err, int code, const char *what, const char *detail) {
-  if (err) {
-    err->code = code;
-    snprintf(err->message, sizeof err->message, "--lcm: %.60s%s%.180s", what, detail ? ": " : "",
-             detail ? detail : "");
-  }
-  return code;
+  return tool_fail(err, code, "--lcm: %.60s%s%.180s", what, detail ? ": " : "", detail ? detail : "");
 }
 
 #ifndef SKOG_SIM_TELEMETRY

@@ -7,6 +7,7 @@
 #include <time.h>
 
 #include "sim_internal.h"
+#include "tool_error.h"
 
 void sim_config_default(sim_config *c) {
   memset(c, 0, sizeof *c);
@@ -23,11 +24,7 @@ const char *sim_contact_name(int contact) {
 }
 
 static int fail(skog_error *err, int code, const char *fmt, const char *a, const char *b) {
-  if (err) {
-    err->code = code;
-    snprintf(err->message, sizeof err->message, fmt, a, b);
-  }
-  return code;
+  return tool_fail(err, code, fmt, a, b);
 }
 
 /* A tyre path of the machine file, relative to the file's folder. */

@@ -6,15 +6,13 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "tool_error.h"
+
 #define DEG (3.14159265358979323846 / 180.0)
 #define STEER_MAX_FILE (16u << 20)
 
 static int fail(skog_error *err, int code, const char *name, unsigned line, const char *what) {
-  if (err) {
-    err->code = code;
-    snprintf(err->message, sizeof err->message, "%s:%u: %s", name, line, what);
-  }
-  return code;
+  return tool_fail(err, code, "%s:%u: %s", name, line, what);
 }
 
 /* One number of a line: SKOG_OK and *v, or SKOG_EFORMAT. */

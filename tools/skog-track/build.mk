@@ -8,9 +8,9 @@ INSTALL_BIN += $(SKOG_TRACK)
 
 SKOG_TRACK_SRC := tools/skog-track/skog_track.c tools/skog-track/stone_index.c
 
-$(SKOG_TRACK): $(SKOG_TRACK_SRC) tools/skog-track/stone_index.h $(LIB_HDR) $(TOOL_UTIL_HDR) $(LIB_A) $(OUTSET_OBJ)
+$(SKOG_TRACK): $(SKOG_TRACK_SRC) tools/skog-track/stone_index.h $(LIB_HDR) $(TOOLS_SHARED_HDR) $(TOOLS_SHARED_A) $(LIB_A)
 	@mkdir -p $(@D)
-	$(CC) $(CPPFLAGS) -I$(OUTSET_DIR) $(CFLAGS_ALL) $(SKOG_TRACK_SRC) -o $@ $(LDFLAGS_ALL) $(OUTSET_OBJ) $(LIB_A) $(LIB_LIBS)
+	$(CC) $(CPPFLAGS) $(TOOLS_SHARED_INC) $(CFLAGS_ALL) $(SKOG_TRACK_SRC) -o $@ $(LDFLAGS_ALL) $(TOOLS_SHARED_A) $(LIB_A) $(LIB_LIBS)
 
 # make bench runs every program in BENCH_PROGS: this one is a shell script.
 SKOG_TRACK_BENCH := $(BUILD)/bench/bench_skog_track

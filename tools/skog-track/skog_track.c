@@ -26,6 +26,7 @@
 #include "outset.h"
 #include "skog/skog.h"
 #include "stone_index.h"
+#include "tool_number.h"
 #include "tool_util.h"
 
 
@@ -60,11 +61,8 @@ static void die(int code, const char *fmt, ...) {
 }
 
 static double number(const char *opt, const char *v, double lo, double hi) {
-  char *end;
-  errno = 0;
-  double x = strtod(v, &end);
-  if (end == v || *end != '\0' || errno == ERANGE || !isfinite(x))
-    die(2, "%s: '%s' is not a number", opt, v);
+  double x;
+  if (tool_option_number(v, &x) != 0) die(2, "%s: '%s' is not a number", opt, v);
   if (x < lo || x > hi) die(2, "%s: %s is out of range [%g, %g]", opt, v, lo, hi);
   return x;
 }

@@ -20,7 +20,7 @@ include tools/skog-log/build.mk
 
 TEL_DIR   := tools/telemetry
 TEL_BUILD := $(BUILD)/tools/telemetry
-TEL_HDR   := $(wildcard $(TEL_DIR)/*.h) $(LCMTYPES_STAMP) $(LIB_HDR)
+TEL_HDR   := $(wildcard $(TEL_DIR)/*.h) $(LCMTYPES_STAMP) $(LIB_HDR) $(TOOLS_SHARED_HDR)
 
 SKOG_TELEMETRY_A    := $(TEL_BUILD)/libskog_telemetry.a
 SKOG_TELEMETRY_INC  := -I$(TEL_DIR) $(LCMTYPES_INC)
@@ -40,25 +40,28 @@ INSTALL_PC      += $(TEL_DIR)/skog-telemetry.pc.in
 
 $(TEL_BUILD)/%.o: $(TEL_DIR)/%.c $(TEL_HDR)
 	@mkdir -p $(@D)
-	$(CC) $(CPPFLAGS) $(SKOG_TELEMETRY_INC) $(CFLAGS_ALL) -fPIC -c $< -o $@
+	$(CC) $(CPPFLAGS) $(SKOG_TELEMETRY_INC) $(TOOLS_SHARED_INC) $(CFLAGS_ALL) -fPIC -c $< -o $@
 
-$(SKOG_TELEMETRY_A): $(TEL_BUILD)/skog_telemetry.o $(TEL_BUILD)/log_writer.o $(TEL_BUILD)/tcpq_probe.o
+# The installed module holds the one shared object it uses (tool_error.o),
+# so that a host links it alone.
+$(SKOG_TELEMETRY_A): $(TEL_BUILD)/skog_telemetry.o $(TEL_BUILD)/log_writer.o $(TEL_BUILD)/tcpq_probe.o \
+                     $(TOOLS_SHARED_BUILD)/tool_error.o
 	@rm -f $@
 	ar rcs $@ $^
 
-$(TEL_DEMO): $(TEL_BUILD)/telemetry_demo.o $(TEL_DEMO_OBJ) $(SKOG_TELEMETRY_A) $(LCMTYPES_A) $(LIB_A)
+$(TEL_DEMO): $(TEL_BUILD)/telemetry_demo.o $(TEL_DEMO_OBJ) $(SKOG_TELEMETRY_A) $(TOOLS_SHARED_A) $(LCMTYPES_A) $(LIB_A)
 	@mkdir -p $(@D)
-	$(CC) $(LDFLAGS_ALL) -o $@ $(filter %.o,$^) $(SKOG_TELEMETRY_LIBS) $(LIB_A) $(LIB_LIBS)
+	$(CC) $(LDFLAGS_ALL) -o $@ $(filter %.o,$^) $(SKOG_TELEMETRY_LIBS) $(TOOLS_SHARED_A) $(LIB_A) $(LIB_LIBS)
 
-$(TEL_LISTEN): $(TEL_BUILD)/telemetry_listen.o $(LCMTYPES_A)
+$(TEL_LISTEN): $(TEL_BUILD)/telemetry_listen.o $(TOOLS_SHARED_A) $(LCMTYPES_A)
 	@mkdir -p $(@D)
-	$(CC) $(LDFLAGS_ALL) -o $@ $< $(LCMTYPES_A) $(LCM_LIBS) -lm
+	$(CC) $(LDFLAGS_ALL) -o $@ $< $(TOOLS_SHARED_A) $(LCMTYPES_A) $(LCM_LIBS) -lm
 
 # Unit tests and the bench: the module, the demo machine, skog-log's
 # reader (to read back what was written) and libskog. These rules win over
 # the generic ones, which link libskog alone.
-TEL_TEST_DEPS := $(TEL_DEMO_OBJ) $(SKOG_TELEMETRY_A) $(SL_CORE_OBJ) $(LCMTYPES_A) $(LIB_A)
-TEL_TEST_LIBS := $(TEL_DEMO_OBJ) $(SL_CORE_OBJ) $(SKOG_TELEMETRY_LIBS) $(LIB_A) $(LIB_LIBS) -lpthread
+TEL_TEST_DEPS := $(TEL_DEMO_OBJ) $(SKOG_TELEMETRY_A) $(TOOLS_SHARED_A) $(SL_CORE_OBJ) $(LCMTYPES_A) $(LIB_A)
+TEL_TEST_LIBS := $(TEL_DEMO_OBJ) $(SL_CORE_OBJ) $(SKOG_TELEMETRY_LIBS) $(TOOLS_SHARED_A) $(LIB_A) $(LIB_LIBS) -lpthread
 
 $(BUILD)/tests/test_telemetry%: tests/unit/test_telemetry%.c tests/unit/test_util.h $(TEL_TEST_DEPS)
 	@mkdir -p $(@D)

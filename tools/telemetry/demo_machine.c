@@ -7,6 +7,8 @@
 #include <string.h>
 #include <time.h>
 
+#include "tool_error.h"
+
 #define DEMO_MAX_TYRES 64
 #define DEMO_CELL 0.02         /* m: the grid's cell, as the report's tracks */
 #define DEMO_SINK 0.04         /* m: wheel centre below the free radius */
@@ -42,11 +44,7 @@ static double now(void) {
 }
 
 static int fail(skog_error *err, int code, const char *msg) {
-  if (err) {
-    err->code = code;
-    snprintf(err->message, sizeof err->message, "demo: %s", msg);
-  }
-  return code;
+  return tool_fail(err, code, "demo: %s", msg);
 }
 
 /* A deterministic generator, so that every run sees the same stones. */

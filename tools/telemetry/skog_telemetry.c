@@ -12,6 +12,7 @@
 
 #include "log_writer.h"
 #include "tcpq_probe.h"
+#include "tool_error.h"
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -86,16 +87,6 @@ struct skog_telemetry {
   size_t enc_cap;
 };
 
-static int tel_fail(skog_error *err, int code, const char *fmt, ...) {
-  if (err) {
-    va_list ap;
-    va_start(ap, fmt);
-    err->code = code;
-    vsnprintf(err->message, sizeof err->message, fmt, ap);
-    va_end(ap);
-  }
-  return code;
-}
 
 /* Room for an encoded message of size bytes. */
 static int enc_reserve(skog_telemetry *tel, size_t size) {
@@ -110,12 +101,12 @@ static int enc_reserve(skog_telemetry *tel, size_t size) {
 static int publish(skog_telemetry *tel, const char *channel, int size, int encoded,
                    skog_error *err) {
   if (encoded < 0 || encoded != size)
-    return tel_fail(err, SKOG_EINVAL, "telemetry: %s: message did not encode", channel);
+    return tool_fail(err, SKOG_EINVAL, "telemetry: %s: message did not encode", channel);
   if (tel->writer) {
     if (tel_writer_put(tel->writer, channel, tel->enc, (size_t)encoded) != 0)
-      return tel_fail(err, SKOG_EIO, "telemetry: %s: writing the log failed", channel);
+      return tool_fail(err, SKOG_EIO, "telemetry: %s: writing the log failed", channel);
   } else if (lcm_publish(tel->lcm, channel, tel->enc, (unsigned)encoded) != 0) {
-    return tel_fail(err, SKOG_EIO, "telemetry: %s: LCM could not publish", channel);
+    return tool_fail(err, SKOG_EIO, "telemetry: %s: LCM could not publish", channel);
   }
   return SKOG_OK;
 }
@@ -125,12 +116,12 @@ static int publish(skog_telemetry *tel, const char *channel, int size, int encod
  * url[] (path[0] == 0). */
 static int destination(const char *in, char *url, char *path, size_t n, skog_error *err) {
   url[0] = path[0] = 0;
-  if (!in || !*in) return tel_fail(err, SKOG_EINVAL, "telemetry: url: empty");
+  if (!in || !*in) return tool_fail(err, SKOG_EINVAL, "telemetry: url: empty");
   const char *p = NULL;
   size_t len = 0;
   if (!strstr(in, "://")) {
     if (strchr(in, '?'))
-      return tel_fail(err, SKOG_EINVAL, "telemetry: url: a log path may not hold '?': %s", in);
+      return tool_fail(err, SKOG_EINVAL, "telemetry: url: a log path may not hold '?': %s", in);
     p = in;
     len = strlen(in);
   } else if (strncmp(in, "file://", 7) == 0) {
@@ -141,20 +132,20 @@ static int destination(const char *in, char *url, char *path, size_t n, skog_err
     }
   }
   if (p) {
-    if (len == 0) return tel_fail(err, SKOG_EINVAL, "telemetry: url: no log path in %s", in);
-    if (len >= n) return tel_fail(err, SKOG_EINVAL, "telemetry: url: too long");
+    if (len == 0) return tool_fail(err, SKOG_EINVAL, "telemetry: url: no log path in %s", in);
+    if (len >= n) return tool_fail(err, SKOG_EINVAL, "telemetry: url: too long");
     memcpy(path, p, len);
     path[len] = 0;
     return SKOG_OK;
   }
-  if (strlen(in) >= n) return tel_fail(err, SKOG_EINVAL, "telemetry: url: too long");
+  if (strlen(in) >= n) return tool_fail(err, SKOG_EINVAL, "telemetry: url: too long");
   memcpy(url, in, strlen(in) + 1);
   return SKOG_OK;
 }
 
 static int check_rate(double r, const char *name, skog_error *err) {
   if (!isfinite(r))
-    return tel_fail(err, SKOG_EINVAL, "telemetry: %s: not a finite rate", name);
+    return tool_fail(err, SKOG_EINVAL, "telemetry: %s: not a finite rate", name);
   return SKOG_OK;
 }
 
@@ -162,7 +153,7 @@ int skog_telemetry_open(const skog_telemetry_options *opt, skog_telemetry **out,
                         skog_error *err) {
   if (out) *out = NULL;
   if (!opt || !out || opt->struct_size < sizeof(size_t))
-    return tel_fail(err, SKOG_EINVAL, "telemetry: options: NULL or no struct_size");
+    return tool_fail(err, SKOG_EINVAL, "telemetry: options: NULL or no struct_size");
   /* Read no more of the options than the caller's struct holds. */
   skog_telemetry_options o = SKOG_TELEMETRY_OPTIONS_INIT;
   memcpy(&o, opt, opt->struct_size < sizeof o ? opt->struct_size : sizeof o);
@@ -173,16 +164,16 @@ int skog_telemetry_open(const skog_telemetry_options *opt, skog_telemetry **out,
     return rc;
   const char *prefix = o.prefix ? o.prefix : "";
   if ((int)strlen(prefix) > TEL_PREFIX_MAX)
-    return tel_fail(err, SKOG_EINVAL, "telemetry: prefix: longer than %d bytes", TEL_PREFIX_MAX);
+    return tool_fail(err, SKOG_EINVAL, "telemetry: prefix: longer than %d bytes", TEL_PREFIX_MAX);
   int max_tyres = o.max_tyres == 0 ? TEL_DEFAULT_MAX_TYRES : o.max_tyres;
   if (max_tyres < 1 || max_tyres > INT16_MAX)
-    return tel_fail(err, SKOG_EINVAL, "telemetry: max_tyres: %d is not 1 to %d", o.max_tyres,
+    return tool_fail(err, SKOG_EINVAL, "telemetry: max_tyres: %d is not 1 to %d", o.max_tyres,
                     INT16_MAX);
   char url[4096], log_path[4096];
   if ((rc = destination(o.url, url, log_path, sizeof url, err)) != SKOG_OK) return rc;
 
   skog_telemetry *tel = calloc(1, sizeof *tel);
-  if (!tel) return tel_fail(err, SKOG_ENOMEM, "telemetry: out of memory");
+  if (!tel) return tool_fail(err, SKOG_ENOMEM, "telemetry: out of memory");
   snprintf(tel->ch_tyres, sizeof tel->ch_tyres, "%s" SKOG_TELEMETRY_CHANNEL_TYRES, prefix);
   snprintf(tel->ch_state, sizeof tel->ch_state, "%s" SKOG_TELEMETRY_CHANNEL_STATE, prefix);
   snprintf(tel->ch_run, sizeof tel->ch_run, "%s" SKOG_TELEMETRY_CHANNEL_RUN, prefix);
@@ -210,7 +201,7 @@ int skog_telemetry_open(const skog_telemetry_options *opt, skog_telemetry **out,
   tel->soil_ints = calloc((size_t)max_tyres, sizeof *tel->soil_ints);
   if (!tel->tyre_cols || !tel->tyre_ints || !tel->soil_cols || !tel->soil_ints) {
     skog_telemetry_close(tel);
-    return tel_fail(err, SKOG_ENOMEM, "telemetry: out of memory");
+    return tool_fail(err, SKOG_ENOMEM, "telemetry: out of memory");
   }
   for (size_t c = 0; c < TYRE_COLUMNS; c++) *tel->tyre_dst[c] = tel->tyre_cols + c * (size_t)max_tyres;
   m->elements_in_contact = tel->tyre_ints;
@@ -218,7 +209,7 @@ int skog_telemetry_open(const skog_telemetry_options *opt, skog_telemetry **out,
   m->ntyres = (int16_t)max_tyres;
   if (enc_reserve(tel, (size_t)skog_tyre_forces_t_encoded_size(m)) != SKOG_OK) {
     skog_telemetry_close(tel);
-    return tel_fail(err, SKOG_ENOMEM, "telemetry: out of memory");
+    return tool_fail(err, SKOG_ENOMEM, "telemetry: out of memory");
   }
 
   char why_tcpq[512];
@@ -226,14 +217,14 @@ int skog_telemetry_open(const skog_telemetry_options *opt, skog_telemetry **out,
     char why[256];
     if (tel_writer_open(log_path, o.log_buffer, &tel->writer, why, sizeof why) != 0) {
       skog_telemetry_close(tel);
-      return tel_fail(err, SKOG_EIO, "telemetry: %s", why);
+      return tool_fail(err, SKOG_EIO, "telemetry: %s", why);
     }
   } else if (tcpq_probe(url, why_tcpq, sizeof why_tcpq) != 0) {
     skog_telemetry_close(tel);
-    return tel_fail(err, SKOG_EIO, "telemetry: %s: cannot connect to the LCM tcpq server (%s)", url, why_tcpq);
+    return tool_fail(err, SKOG_EIO, "telemetry: %s: cannot connect to the LCM tcpq server (%s)", url, why_tcpq);
   } else if (!(tel->lcm = lcm_create(url))) {
     skog_telemetry_close(tel);
-    return tel_fail(err, SKOG_EIO, "telemetry: LCM cannot open %s", url);
+    return tool_fail(err, SKOG_EIO, "telemetry: LCM cannot open %s", url);
   }
   *out = tel;
   return SKOG_OK;
@@ -241,18 +232,18 @@ int skog_telemetry_open(const skog_telemetry_options *opt, skog_telemetry **out,
 
 int skog_telemetry_run_info(skog_telemetry *tel, const skog_telemetry_run *run, skog_error *err) {
   if (!tel || !run || run->struct_size < sizeof(size_t))
-    return tel_fail(err, SKOG_EINVAL, "telemetry: run_info: NULL or no struct_size");
+    return tool_fail(err, SKOG_EINVAL, "telemetry: run_info: NULL or no struct_size");
   skog_telemetry_run r = SKOG_TELEMETRY_RUN_INIT;
   memcpy(&r, run, run->struct_size < sizeof r ? run->struct_size : sizeof r);
   if (r.ntyres < 0 || r.ntyres > tel->max_tyres)
-    return tel_fail(err, SKOG_EINVAL, "telemetry: run_info: ntyres %d is not 0 to %d", r.ntyres,
+    return tool_fail(err, SKOG_EINVAL, "telemetry: run_info: ntyres %d is not 0 to %d", r.ntyres,
                     tel->max_tyres);
   char(*fallback)[16] = calloc((size_t)r.ntyres + 1, sizeof *fallback);
   char **names = calloc((size_t)r.ntyres + 1, sizeof *names);
   if (!fallback || !names) {
     free(fallback);
     free(names);
-    return tel_fail(err, SKOG_ENOMEM, "telemetry: out of memory");
+    return tool_fail(err, SKOG_ENOMEM, "telemetry: out of memory");
   }
   for (int i = 0; i < r.ntyres; i++) {
     snprintf(fallback[i], sizeof fallback[i], "tyre_%d", i);
@@ -278,7 +269,7 @@ int skog_telemetry_run_info(skog_telemetry *tel, const skog_telemetry_run *run, 
   if (rc == SKOG_OK)
     rc = publish(tel, tel->ch_run, size, skog_run_info_t_encode(tel->enc, 0, size, &msg), err);
   else
-    tel_fail(err, rc, "telemetry: out of memory");
+    tool_fail(err, rc, "telemetry: out of memory");
   free(fallback);
   free(names);
   if (rc == SKOG_OK) tel->count[SKOG_TELEMETRY_RUN]++;
@@ -331,16 +322,16 @@ static int has(size_t struct_size, size_t off, size_t len) {
 int skog_telemetry_tyres(skog_telemetry *tel, const skog_tyre_output *out, size_t ntyres,
                          skog_error *err) {
   if (!tel || (!out && ntyres > 0))
-    return tel_fail(err, SKOG_EINVAL, "telemetry: tyres: NULL");
+    return tool_fail(err, SKOG_EINVAL, "telemetry: tyres: NULL");
   if (!tel->started)
-    return tel_fail(err, SKOG_EINVAL, "telemetry: tyres: no skog_telemetry_begin_step yet");
+    return tool_fail(err, SKOG_EINVAL, "telemetry: tyres: no skog_telemetry_begin_step yet");
   if (!tel->due[SKOG_TELEMETRY_TYRES]) return 0;
   if (ntyres > (size_t)tel->max_tyres)
-    return tel_fail(err, SKOG_EINVAL, "telemetry: tyres: %zu tyres, max_tyres is %d", ntyres,
+    return tool_fail(err, SKOG_EINVAL, "telemetry: tyres: %zu tyres, max_tyres is %d", ntyres,
                     tel->max_tyres);
   size_t stride = ntyres ? out[0].struct_size : 0;
   if (ntyres && stride < sizeof(size_t))
-    return tel_fail(err, SKOG_EINVAL, "telemetry: tyres: struct_size %zu", stride);
+    return tool_fail(err, SKOG_EINVAL, "telemetry: tyres: struct_size %zu", stride);
   skog_tyre_forces_t *m = &tel->tyres;
   m->utime = tel->utime;
   m->step = tel->step;
@@ -399,21 +390,21 @@ static int element_reserve(skog_telemetry *tel, size_t n) {
 
 int skog_telemetry_elements(skog_telemetry *tel, int tyre, const skog_tyre_element *el,
                             size_t n, skog_error *err) {
-  if (!tel || (!el && n > 0)) return tel_fail(err, SKOG_EINVAL, "telemetry: elements: NULL");
+  if (!tel || (!el && n > 0)) return tool_fail(err, SKOG_EINVAL, "telemetry: elements: NULL");
   if (!tel->started)
-    return tel_fail(err, SKOG_EINVAL, "telemetry: elements: no skog_telemetry_begin_step yet");
+    return tool_fail(err, SKOG_EINVAL, "telemetry: elements: no skog_telemetry_begin_step yet");
   if (!tel->due[SKOG_TELEMETRY_ELEMENTS]) return 0;
   if (tyre < 0 || tyre > 99999)
-    return tel_fail(err, SKOG_EINVAL, "telemetry: elements: tyre %d is not 0 to 99999", tyre);
+    return tool_fail(err, SKOG_EINVAL, "telemetry: elements: tyre %d is not 0 to 99999", tyre);
   /* DISCS * ELEMENTS is at most 15 * 1440 (docs/formats/tyre.md); allow
    * far more, but keep the count inside the message's int32_t. */
   if (n > (1u << 24))
-    return tel_fail(err, SKOG_EINVAL, "telemetry: elements: %zu elements", n);
+    return tool_fail(err, SKOG_EINVAL, "telemetry: elements: %zu elements", n);
   size_t stride = n ? el[0].struct_size : 0;
   if (n && stride < sizeof(size_t))
-    return tel_fail(err, SKOG_EINVAL, "telemetry: elements: struct_size %zu", stride);
+    return tool_fail(err, SKOG_EINVAL, "telemetry: elements: struct_size %zu", stride);
   if (element_reserve(tel, n ? n : 1) != SKOG_OK)
-    return tel_fail(err, SKOG_ENOMEM, "telemetry: out of memory");
+    return tool_fail(err, SKOG_ENOMEM, "telemetry: out of memory");
   skog_tyre_elements_t *m = &tel->elements;
   int max_disc = -1, max_index = -1;
   size_t kept = 0;
@@ -426,7 +417,7 @@ int skog_telemetry_elements(skog_telemetry *tel, int tyre, const skog_tyre_eleme
     if (has(stride, EL_OFF(in_contact), sizeof contact))
       memcpy(&contact, e + EL_OFF(in_contact), sizeof contact);
     if (disc < 0 || disc >= INT16_MAX || index < 0 || index >= INT16_MAX)
-      return tel_fail(err, SKOG_EINVAL, "telemetry: elements: disc %d or index %d out of range",
+      return tool_fail(err, SKOG_EINVAL, "telemetry: elements: disc %d or index %d out of range",
                       disc, index);
     /* The tyre's layout counts every element, the message only those kept. */
     if (disc > max_disc) max_disc = disc;
@@ -459,7 +450,7 @@ int skog_telemetry_elements(skog_telemetry *tel, int tyre, const skog_tyre_eleme
   snprintf(channel, sizeof channel, "%s%d", tel->ch_elements, tyre);
   int size = skog_tyre_elements_t_encoded_size(m);
   if (enc_reserve(tel, (size_t)size) != SKOG_OK)
-    return tel_fail(err, SKOG_ENOMEM, "telemetry: out of memory");
+    return tool_fail(err, SKOG_ENOMEM, "telemetry: out of memory");
   int rc = publish(tel, channel, size, skog_tyre_elements_t_encode(tel->enc, 0, size, m), err);
   if (rc != SKOG_OK) return rc;
   tel->count[SKOG_TELEMETRY_ELEMENTS]++;
@@ -470,15 +461,15 @@ int skog_telemetry_elements(skog_telemetry *tel, int tyre, const skog_tyre_eleme
 
 int skog_telemetry_state(skog_telemetry *tel, const skog_telemetry_machine *in, skog_error *err) {
   if (!tel || !in || in->struct_size < sizeof(size_t))
-    return tel_fail(err, SKOG_EINVAL, "telemetry: state: NULL or no struct_size");
+    return tool_fail(err, SKOG_EINVAL, "telemetry: state: NULL or no struct_size");
   if (!tel->started)
-    return tel_fail(err, SKOG_EINVAL, "telemetry: state: no skog_telemetry_begin_step yet");
+    return tool_fail(err, SKOG_EINVAL, "telemetry: state: no skog_telemetry_begin_step yet");
   if (!tel->due[SKOG_TELEMETRY_STATE]) return 0;
   skog_telemetry_machine s = SKOG_TELEMETRY_MACHINE_INIT;
   memcpy(&s, in, in->struct_size < sizeof s ? in->struct_size : sizeof s);
   if (s.nbogies < 0 || s.nbogies > INT16_MAX || (s.nbogies > 0 && !s.bogie_pitch) ||
       s.nwheels < 0 || s.nwheels > INT16_MAX || (s.nwheels > 0 && !s.wheel_speed))
-    return tel_fail(err, SKOG_EINVAL, "telemetry: state: nbogies %d or nwheels %d without data",
+    return tool_fail(err, SKOG_EINVAL, "telemetry: state: nbogies %d or nwheels %d without data",
                     s.nbogies, s.nwheels);
   skog_machine_state_t m;
   memset(&m, 0, sizeof m);
@@ -498,7 +489,7 @@ int skog_telemetry_state(skog_telemetry *tel, const skog_telemetry_machine *in, 
   m.wheel_speed = (double *)s.wheel_speed;
   int size = skog_machine_state_t_encoded_size(&m);
   if (enc_reserve(tel, (size_t)size) != SKOG_OK)
-    return tel_fail(err, SKOG_ENOMEM, "telemetry: out of memory");
+    return tool_fail(err, SKOG_ENOMEM, "telemetry: out of memory");
   int rc = publish(tel, tel->ch_state, size, skog_machine_state_t_encode(tel->enc, 0, size, &m), err);
   if (rc != SKOG_OK) return rc;
   tel->due[SKOG_TELEMETRY_STATE] = 0;
@@ -510,18 +501,18 @@ int skog_telemetry_state(skog_telemetry *tel, const skog_telemetry_machine *in, 
 
 int skog_telemetry_soil(skog_telemetry *tel, const skog_telemetry_soil_state *in, skog_error *err) {
   if (!tel || !in || in->struct_size < sizeof(size_t))
-    return tel_fail(err, SKOG_EINVAL, "telemetry: soil: NULL or no struct_size");
+    return tool_fail(err, SKOG_EINVAL, "telemetry: soil: NULL or no struct_size");
   if (!tel->started)
-    return tel_fail(err, SKOG_EINVAL, "telemetry: soil: no skog_telemetry_begin_step yet");
+    return tool_fail(err, SKOG_EINVAL, "telemetry: soil: no skog_telemetry_begin_step yet");
   if (!tel->soil_due) return 0;
   skog_telemetry_soil_state s = SKOG_TELEMETRY_SOIL_STATE_INIT;
   memcpy(&s, in, in->struct_size < sizeof s ? in->struct_size : sizeof s);
   if (s.ntyres < 0 || s.ntyres > tel->max_tyres || (s.ntyres > 0 && (!s.tyres || !s.rut_depth)))
-    return tel_fail(err, SKOG_EINVAL, "telemetry: soil: ntyres %d (max_tyres %d) or no data",
+    return tool_fail(err, SKOG_EINVAL, "telemetry: soil: ntyres %d (max_tyres %d) or no data",
                     s.ntyres, tel->max_tyres);
   size_t stride = s.ntyres ? s.tyres[0].struct_size : 0;
   if (s.ntyres && stride < sizeof(size_t))
-    return tel_fail(err, SKOG_EINVAL, "telemetry: soil: struct_size %zu", stride);
+    return tool_fail(err, SKOG_EINVAL, "telemetry: soil: struct_size %zu", stride);
   const size_t n = (size_t)s.ntyres;
   double *cols = tel->soil_cols;
   int32_t *ints = tel->soil_ints;
@@ -551,7 +542,7 @@ int skog_telemetry_soil(skog_telemetry *tel, const skog_telemetry_soil_state *in
   m.nodes_touched = s.stats.nodes_touched > INT64_MAX ? INT64_MAX : (int64_t)s.stats.nodes_touched;
   int size = skog_soil_state_t_encoded_size(&m);
   if (enc_reserve(tel, (size_t)size) != SKOG_OK)
-    return tel_fail(err, SKOG_ENOMEM, "telemetry: out of memory");
+    return tool_fail(err, SKOG_ENOMEM, "telemetry: out of memory");
   int rc = publish(tel, tel->ch_soil, size, skog_soil_state_t_encode(tel->enc, 0, size, &m), err);
   if (rc != SKOG_OK) return rc;
   tel->soil_due = 0;

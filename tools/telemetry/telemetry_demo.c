@@ -12,6 +12,7 @@
 
 #include "demo_machine.h"
 #include "skog_telemetry.h"
+#include "tool_number.h"
 
 static const char usage[] =
     "usage: skog-telemetry-demo [--lcm URL|PATH] [--time S] [--dt S] [--tyres N]\n"
@@ -47,10 +48,8 @@ static void die(int code, const char *fmt, ...) {
 }
 
 static double number(const char *opt, const char *v) {
-  char *end;
-  errno = 0;
-  double x = strtod(v, &end);
-  if (errno || end == v || *end || !isfinite(x)) die(2, "%s: not a number: %s", opt, v);
+  double x;
+  if (tool_option_number(v, &x) != 0) die(2, "%s: not a number: %s", opt, v);
   return x;
 }
 

@@ -15,6 +15,7 @@
 #include <lcm/lcm.h>
 
 #include "skog_tyre_forces_t.h"
+#include "tool_number.h"
 
 static const char usage[] =
     "usage: skog-telemetry-listen [--lcm URL] [--count N] [--idle S] [--timeout S] [--prefix P]\n"
@@ -87,10 +88,8 @@ static double now(void) {
 }
 
 static double number(const char *opt, const char *v) {
-  char *end;
-  errno = 0;
-  double x = strtod(v, &end);
-  if (errno || end == v || *end || !isfinite(x) || x < 0) die(2, "%s: not a number: %s", opt, v);
+  double x;
+  if (tool_option_number(v, &x) != 0 || x < 0) die(2, "%s: not a number: %s", opt, v);
   return x;
 }
 

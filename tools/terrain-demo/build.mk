@@ -6,9 +6,9 @@ TERRAIN_DEMO := $(BUILD)/bin/skog-terrain-demo
 BINS += $(TERRAIN_DEMO)
 INSTALL_BIN += $(TERRAIN_DEMO)
 
-$(TERRAIN_DEMO): tools/terrain-demo/terrain_demo.c $(LIB_HDR) $(TOOL_UTIL_HDR) $(LIB_A)
+$(TERRAIN_DEMO): tools/terrain-demo/terrain_demo.c $(LIB_HDR) $(TOOLS_SHARED_HDR) $(LIB_A)
 	@mkdir -p $(@D)
-	$(CC) $(CPPFLAGS) -I$(TOOL_UTIL_DIR) $(CFLAGS_ALL) $< -o $@ $(LDFLAGS_ALL) $(LIB_A) $(LIB_LIBS)
+	$(CC) $(CPPFLAGS) $(TOOLS_SHARED_INC) $(CFLAGS_ALL) $< -o $@ $(LDFLAGS_ALL) $(LIB_A) $(LIB_LIBS)
 
 .PHONY: run-terrain-demo
 run-terrain-demo: $(TERRAIN_DEMO)

@@ -6,14 +6,14 @@
 
 #include <ctype.h>
 #include <errno.h>
-#include <locale.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "rig_error.h"
+#include "tool_error.h"
+#include "tool_number.h"
 
 /* --- units ------------------------------------------------------------------ */
 
@@ -65,42 +65,6 @@ const char *rig_dim_si_unit(int dim) {
   return dim >= 0 && dim <= RIG_DIM_MOMENT ? names[dim] : "?";
 }
 
-/* --- numbers ---------------------------------------------------------------- */
-
-int rig_parse_number(const char *s, size_t n, double *out) {
-  size_t i = 0, digits = 0;
-  if (n == 0 || n > 64) return -1;
-  if (s[i] == '+' || s[i] == '-') i++;
-  while (i < n && isdigit((unsigned char)s[i])) i++, digits++;
-  if (i < n && s[i] == '.') {
-    i++;
-    while (i < n && isdigit((unsigned char)s[i])) i++, digits++;
-  }
-  if (digits == 0) return -1;
-  if (i < n && (s[i] == 'e' || s[i] == 'E')) {
-    i++;
-    if (i < n && (s[i] == '+' || s[i] == '-')) i++;
-    size_t e = 0;
-    while (i < n && isdigit((unsigned char)s[i])) i++, e++;
-    if (e == 0) return -1;
-  }
-  if (i != n) return -1;
-  /* strtod reads the locale's decimal point: give it that one. */
-  char buf[72];
-  memcpy(buf, s, n);
-  buf[n] = '\0';
-  const char *dp = localeconv()->decimal_point;
-  if (dp && dp[0] && dp[0] != '.' && !dp[1]) {
-    char *dot = strchr(buf, '.');
-    if (dot) *dot = dp[0];
-  }
-  errno = 0;
-  double v = strtod(buf, NULL);
-  if (!isfinite(v) || (errno == ERANGE && fabs(v) > 1.0)) return -2;
-  *out = v;
-  return 0;
-}
-
 /* --- messages --------------------------------------------------------------- */
 
 /* Text from the file, cut to 40 bytes, non-printable bytes as '?'. */
@@ -147,7 +111,7 @@ static int attribute(parser *p, int line, const char *s, size_t n) {
   const char *eq = memchr(s, '=', n);
   if (!eq) {
     quote(q, sizeof q, s, n);
-    return rig_fail(p->err, SKOG_EFORMAT, "%s:%d: attribute '%s' is not '#: key = value'",
+    return tool_fail(p->err, SKOG_EFORMAT, "%s:%d: attribute '%s' is not '#: key = value'",
                     t->name, line, q);
   }
   const char *k = s, *v = eq + 1;
@@ -157,20 +121,20 @@ static int attribute(parser *p, int line, const char *s, size_t n) {
   char key[RIG_TABLE_NAME_MAX];
   if (!identifier(k, kn, key)) {
     quote(q, sizeof q, k, kn);
-    return rig_fail(p->err, SKOG_EFORMAT,
+    return tool_fail(p->err, SKOG_EFORMAT,
                     "%s:%d: attribute name '%s' is not letters, digits and '_' (a letter first)",
                     t->name, line, q);
   }
-  if (vn == 0) return rig_fail(p->err, SKOG_EFORMAT, "%s:%d: %s: no value after '='", t->name, line, key);
+  if (vn == 0) return tool_fail(p->err, SKOG_EFORMAT, "%s:%d: %s: no value after '='", t->name, line, key);
   if (vn >= RIG_TABLE_VALUE_MAX)
-    return rig_fail(p->err, SKOG_EFORMAT, "%s:%d: %s: value longer than %d bytes", t->name, line,
+    return tool_fail(p->err, SKOG_EFORMAT, "%s:%d: %s: value longer than %d bytes", t->name, line,
                     key, RIG_TABLE_VALUE_MAX - 1);
   for (int a = 0; a < t->nattr; a++)
     if (strcmp(t->attr[a].key, key) == 0)
-      return rig_fail(p->err, SKOG_EFORMAT, "%s:%d: %s: duplicate attribute (first at line %d)",
+      return tool_fail(p->err, SKOG_EFORMAT, "%s:%d: %s: duplicate attribute (first at line %d)",
                       t->name, line, key, t->attr[a].line);
   if (t->nattr == RIG_TABLE_MAX_ATTRS)
-    return rig_fail(p->err, SKOG_EFORMAT, "%s:%d: more than %d attributes", t->name, line,
+    return tool_fail(p->err, SKOG_EFORMAT, "%s:%d: more than %d attributes", t->name, line,
                     RIG_TABLE_MAX_ATTRS);
   rig_attr *a = &t->attr[t->nattr++];
   memcpy(a->key, key, sizeof key);
@@ -192,7 +156,7 @@ static int split(parser *p, int line, const char *s, size_t n, int *count, field
     size_t fn_len = i - start;
     trim(&f, &fn_len);
     if (k >= RIG_TABLE_MAX_COLUMNS)
-      return rig_fail(p->err, SKOG_EFORMAT, "%s:%d: more than %d columns", p->t->name, line,
+      return tool_fail(p->err, SKOG_EFORMAT, "%s:%d: more than %d columns", p->t->name, line,
                       RIG_TABLE_MAX_COLUMNS);
     int rc = fn(p, line, k, f, fn_len);
     if (rc != SKOG_OK) return rc;
@@ -207,23 +171,23 @@ static int header_field(parser *p, int line, int index, const char *s, size_t n)
   rig_table *t = p->t;
   char q[48], name[RIG_TABLE_NAME_MAX];
   if (n == 0)
-    return rig_fail(p->err, SKOG_EFORMAT, "%s:%d: column %d of the header has no name", t->name,
+    return tool_fail(p->err, SKOG_EFORMAT, "%s:%d: column %d of the header has no name", t->name,
                     line, index + 1);
   if (!identifier(s, n, name)) {
     quote(q, sizeof q, s, n);
     double dummy;
-    if (rig_parse_number(s, n, &dummy) == 0)
-      return rig_fail(p->err, SKOG_EFORMAT,
+    if (tool_parse_number(s, n, &dummy) == 0)
+      return tool_fail(p->err, SKOG_EFORMAT,
                       "%s:%d: missing header row: found the number '%s' where a column name "
                       "belongs",
                       t->name, line, q);
-    return rig_fail(p->err, SKOG_EFORMAT,
+    return tool_fail(p->err, SKOG_EFORMAT,
                     "%s:%d: column name '%s' is not letters, digits and '_' (a letter first)",
                     t->name, line, q);
   }
   for (int c = 0; c < index; c++)
     if (strcmp(t->col[c].name, name) == 0)
-      return rig_fail(p->err, SKOG_EFORMAT, "%s:%d: %s: duplicate column (columns %d and %d)",
+      return tool_fail(p->err, SKOG_EFORMAT, "%s:%d: %s: duplicate column (columns %d and %d)",
                       t->name, line, name, c + 1, index + 1);
   memcpy(t->col[index].name, name, sizeof name);
   return SKOG_OK;
@@ -237,20 +201,20 @@ static int units_field(parser *p, int line, int index, const char *s, size_t n) 
   rig_column *c = &t->col[index];
   double dummy;
   if (n == 0)
-    return rig_fail(p->err, SKOG_EFORMAT, "%s:%d: %s: no unit (write '-' for none)", t->name,
+    return tool_fail(p->err, SKOG_EFORMAT, "%s:%d: %s: no unit (write '-' for none)", t->name,
                     line, c->name);
-  if (rig_parse_number(s, n, &dummy) == 0)
-    return rig_fail(p->err, SKOG_EFORMAT,
+  if (tool_parse_number(s, n, &dummy) == 0)
+    return tool_fail(p->err, SKOG_EFORMAT,
                     "%s:%d: missing units row: found the number '%s' where the unit of '%s' "
                     "belongs (the line after the header names a unit for each column)",
                     t->name, line, q, c->name);
   if (n >= sizeof c->unit)
-    return rig_fail(p->err, SKOG_EFORMAT, "%s:%d: %s: unknown unit '%s' (known: " UNIT_LIST ")",
+    return tool_fail(p->err, SKOG_EFORMAT, "%s:%d: %s: unknown unit '%s' (known: " UNIT_LIST ")",
                     t->name, line, c->name, q);
   memcpy(c->unit, s, n);
   c->unit[n] = '\0';
   if (rig_unit_lookup(c->unit, &c->dim, &c->scale) != 0)
-    return rig_fail(p->err, SKOG_EFORMAT, "%s:%d: %s: unknown unit '%s' (known: " UNIT_LIST ")",
+    return tool_fail(p->err, SKOG_EFORMAT, "%s:%d: %s: unknown unit '%s' (known: " UNIT_LIST ")",
                     t->name, line, c->name, q);
   return SKOG_OK;
 }
@@ -260,19 +224,19 @@ static int data_field(parser *p, int line, int index, const char *s, size_t n) {
   char q[48];
   if (index >= t->ncol) return SKOG_OK; /* counted and reported by the caller */
   double v;
-  int rc = rig_parse_number(s, n, &v);
+  int rc = tool_parse_number(s, n, &v);
   if (rc != 0) {
     quote(q, sizeof q, s, n);
     if (n == 0)
-      return rig_fail(p->err, SKOG_EFORMAT, "%s:%d: %s: empty field", t->name, line,
+      return tool_fail(p->err, SKOG_EFORMAT, "%s:%d: %s: empty field", t->name, line,
                       t->col[index].name);
-    return rig_fail(p->err, rc == -2 ? SKOG_ERANGE : SKOG_EFORMAT,
+    return tool_fail(p->err, rc == -2 ? SKOG_ERANGE : SKOG_EFORMAT,
                     rc == -2 ? "%s:%d: %s: '%s' is too large" : "%s:%d: %s: '%s' is not a number",
                     t->name, line, t->col[index].name, q);
   }
   double si = v * t->col[index].scale;
   if (!isfinite(si))
-    return rig_fail(p->err, SKOG_ERANGE, "%s:%d: %s: '%s' is too large", t->name, line,
+    return tool_fail(p->err, SKOG_ERANGE, "%s:%d: %s: '%s' is too large", t->name, line,
                     t->col[index].name, (quote(q, sizeof q, s, n), q));
   t->v[t->nrow * (size_t)t->ncol + (size_t)index] = si;
   return SKOG_OK;
@@ -283,10 +247,10 @@ static int grow(parser *p) {
   if (t->nrow < p->cap) return SKOG_OK;
   size_t cap = p->cap ? 2 * p->cap : 64;
   double *v = realloc(t->v, cap * (size_t)t->ncol * sizeof *v);
-  if (!v) return rig_fail(p->err, SKOG_ENOMEM, "%s: out of memory", t->name);
+  if (!v) return tool_fail(p->err, SKOG_ENOMEM, "%s: out of memory", t->name);
   t->v = v;
   int *l = realloc(t->line, cap * sizeof *l);
-  if (!l) return rig_fail(p->err, SKOG_ENOMEM, "%s: out of memory", t->name);
+  if (!l) return tool_fail(p->err, SKOG_ENOMEM, "%s: out of memory", t->name);
   t->line = l;
   p->cap = cap;
   return SKOG_OK;
@@ -306,7 +270,7 @@ static int row(parser *p, int line, const char *s, size_t n) {
     rc = split(p, line, s, n, &count, units_field);
     if (rc != SKOG_OK) return rc;
     if (count != t->ncol)
-      return rig_fail(p->err, SKOG_EFORMAT, "%s:%d: the units row has %d field%s, the header %d",
+      return tool_fail(p->err, SKOG_EFORMAT, "%s:%d: the units row has %d field%s, the header %d",
                       t->name, line, count, count == 1 ? "" : "s", t->ncol);
     t->units_line = line;
     return SKOG_OK;
@@ -315,12 +279,12 @@ static int row(parser *p, int line, const char *s, size_t n) {
   rc = split(p, line, s, n, &count, data_field);
   if (rc != SKOG_OK) return rc;
   if (count != t->ncol)
-    return rig_fail(p->err, SKOG_EFORMAT, "%s:%d: %d field%s, the header has %d", t->name, line,
+    return tool_fail(p->err, SKOG_EFORMAT, "%s:%d: %d field%s, the header has %d", t->name, line,
                     count, count == 1 ? "" : "s", t->ncol);
   if (t->nrow > 0) {
     double prev = rig_table_at(t, t->nrow - 1, 0), cur = t->v[t->nrow * (size_t)t->ncol];
     if (!(cur > prev))
-      return rig_fail(p->err, SKOG_EFORMAT,
+      return tool_fail(p->err, SKOG_EFORMAT,
                       "%s:%d: %s: %.10g %s is not greater than %.10g %s on line %d: the first "
                       "column must increase",
                       t->name, line, t->col[0].name, cur / t->col[0].scale, t->col[0].unit,
@@ -334,10 +298,10 @@ static int one_line(parser *p, int line, const char *s, size_t n) {
   for (size_t i = 0; i < n; i++) {
     unsigned char c = (unsigned char)s[i];
     if (c == 0)
-      return rig_fail(p->err, SKOG_EFORMAT, "%s:%d: NUL byte at column %zu", p->t->name, line,
+      return tool_fail(p->err, SKOG_EFORMAT, "%s:%d: NUL byte at column %zu", p->t->name, line,
                       i + 1);
     if ((c < 0x20 && c != '\t') || c == 0x7f)
-      return rig_fail(p->err, SKOG_EFORMAT, "%s:%d: control character 0x%02x at column %zu",
+      return tool_fail(p->err, SKOG_EFORMAT, "%s:%d: control character 0x%02x at column %zu",
                       p->t->name, line, c, i + 1);
   }
   const char *b = s;
@@ -350,17 +314,17 @@ static int one_line(parser *p, int line, const char *s, size_t n) {
 
 int rig_table_parse(const char *text, size_t size, const char *name, rig_table **out,
                     skog_error *err) {
-  rig_clear_error(err);
-  if (!out) return rig_fail(err, SKOG_EINVAL, "rig_table_parse: out is NULL");
+  tool_clear_error(err);
+  if (!out) return tool_fail(err, SKOG_EINVAL, "rig_table_parse: out is NULL");
   *out = NULL;
   if (!name) name = "<memory>";
-  if (!text && size > 0) return rig_fail(err, SKOG_EINVAL, "%s: no text", name);
+  if (!text && size > 0) return tool_fail(err, SKOG_EINVAL, "%s: no text", name);
   rig_table *t = calloc(1, sizeof *t);
-  if (!t) return rig_fail(err, SKOG_ENOMEM, "%s: out of memory", name);
+  if (!t) return tool_fail(err, SKOG_ENOMEM, "%s: out of memory", name);
   snprintf(t->name, sizeof t->name, "%s", name);
   if (size > RIG_TABLE_MAX_BYTES) {
     rig_table_free(t);
-    return rig_fail(err, SKOG_EFORMAT, "%s: larger than %u MiB: not a measured table", name,
+    return tool_fail(err, SKOG_EFORMAT, "%s: larger than %u MiB: not a measured table", name,
                     RIG_TABLE_MAX_BYTES >> 20);
   }
   parser p = {t, err, 0};
@@ -373,7 +337,7 @@ int rig_table_parse(const char *text, size_t size, const char *name, rig_table *
     size_t end = nl ? (size_t)(nl - text) : size, n = end - pos;
     if (n > 0 && text[pos + n - 1] == '\r') n--; /* CRLF */
     if (n > RIG_TABLE_LINE_MAX)
-      rc = rig_fail(err, SKOG_EFORMAT, "%s:%d: line longer than %d bytes", name, line,
+      rc = tool_fail(err, SKOG_EFORMAT, "%s:%d: line longer than %d bytes", name, line,
                     RIG_TABLE_LINE_MAX);
     else
       rc = one_line(&p, line, text + pos, n);
@@ -382,11 +346,11 @@ int rig_table_parse(const char *text, size_t size, const char *name, rig_table *
   if (rc == SKOG_OK) {
     int last = line > 0 ? line : 1;
     if (t->header_line == 0)
-      rc = rig_fail(err, SKOG_EFORMAT, "%s:%d: empty table: no header row", name, last);
+      rc = tool_fail(err, SKOG_EFORMAT, "%s:%d: empty table: no header row", name, last);
     else if (t->units_line == 0)
-      rc = rig_fail(err, SKOG_EFORMAT, "%s:%d: no units row after the header", name, last);
+      rc = tool_fail(err, SKOG_EFORMAT, "%s:%d: no units row after the header", name, last);
     else if (t->nrow == 0)
-      rc = rig_fail(err, SKOG_EFORMAT, "%s:%d: no data rows after the units row (line %d)", name,
+      rc = tool_fail(err, SKOG_EFORMAT, "%s:%d: no data rows after the units row (line %d)", name,
                     last, t->units_line);
   }
   if (rc != SKOG_OK) {
@@ -398,24 +362,24 @@ int rig_table_parse(const char *text, size_t size, const char *name, rig_table *
 }
 
 int rig_table_load(const char *path, rig_table **out, skog_error *err) {
-  rig_clear_error(err);
-  if (!out || !path) return rig_fail(err, SKOG_EINVAL, "rig_table_load: NULL argument");
+  tool_clear_error(err);
+  if (!out || !path) return tool_fail(err, SKOG_EINVAL, "rig_table_load: NULL argument");
   *out = NULL;
   FILE *f = fopen(path, "rb");
-  if (!f) return rig_fail(err, SKOG_EIO, "%s: cannot open: %s", path, strerror(errno));
+  if (!f) return tool_fail(err, SKOG_EIO, "%s: cannot open: %s", path, strerror(errno));
   size_t cap = 1 << 16, n = 0;
   char *buf = malloc(cap);
-  int rc = buf ? SKOG_OK : rig_fail(err, SKOG_ENOMEM, "%s: out of memory", path);
+  int rc = buf ? SKOG_OK : tool_fail(err, SKOG_ENOMEM, "%s: out of memory", path);
   while (rc == SKOG_OK) {
     if (n == cap) {
       if (cap > RIG_TABLE_MAX_BYTES) {
-        rc = rig_fail(err, SKOG_EFORMAT, "%s: larger than %u MiB: not a measured table", path,
+        rc = tool_fail(err, SKOG_EFORMAT, "%s: larger than %u MiB: not a measured table", path,
                       RIG_TABLE_MAX_BYTES >> 20);
         break;
       }
       char *g = realloc(buf, cap * 2);
       if (!g) {
-        rc = rig_fail(err, SKOG_ENOMEM, "%s: out of memory", path);
+        rc = tool_fail(err, SKOG_ENOMEM, "%s: out of memory", path);
         break;
       }
       buf = g, cap *= 2;
@@ -423,7 +387,7 @@ int rig_table_load(const char *path, rig_table **out, skog_error *err) {
     size_t got = fread(buf + n, 1, cap - n, f);
     n += got;
     if (got == 0) {
-      if (ferror(f)) rc = rig_fail(err, SKOG_EIO, "%s: cannot read: %s", path, strerror(errno));
+      if (ferror(f)) rc = tool_fail(err, SKOG_EIO, "%s: cannot read: %s", path, strerror(errno));
       break;
     }
   }
@@ -448,7 +412,7 @@ int rig_table_column(const rig_table *t, const char *name, int dim, int required
   for (int c = 0; c < t->ncol; c++) {
     if (!ieq(t->col[c].name, name)) continue;
     if (t->col[c].dim != dim)
-      return rig_fail(err, SKOG_EFORMAT, "%s:%d: %s: unit '%s' is not a %s (for example '%s')",
+      return tool_fail(err, SKOG_EFORMAT, "%s:%d: %s: unit '%s' is not a %s (for example '%s')",
                       t->name, t->units_line, t->col[c].name, t->col[c].unit, rig_dim_name(dim),
                       rig_dim_si_unit(dim));
     *index = c;
@@ -459,7 +423,7 @@ int rig_table_column(const rig_table *t, const char *name, int dim, int required
   size_t k = 0;
   for (int c = 0; c < t->ncol && k + 1 < sizeof have; c++)
     k += (size_t)snprintf(have + k, sizeof have - k, "%s%s", c ? ", " : "", t->col[c].name);
-  return rig_fail(err, SKOG_EKEY, "%s:%d: no column '%s' (the header has: %s)", t->name,
+  return tool_fail(err, SKOG_EKEY, "%s:%d: no column '%s' (the header has: %s)", t->name,
                   t->header_line, name, have);
 }
 
@@ -477,17 +441,17 @@ int rig_table_attr_quantity(const rig_table *t, const char *key, int dim, double
   const char *s = a->value, *sp = s;
   while (*sp && !is_blank(*sp)) sp++;
   double v;
-  if (rig_parse_number(s, (size_t)(sp - s), &v) != 0)
-    return rig_fail(err, SKOG_EFORMAT, "%s:%d: %s: '%s' is not a number with a unit (e.g. '50 %s')",
+  if (tool_parse_number(s, (size_t)(sp - s), &v) != 0)
+    return tool_fail(err, SKOG_EFORMAT, "%s:%d: %s: '%s' is not a number with a unit (e.g. '50 %s')",
                     t->name, a->line, a->key, a->value, rig_dim_si_unit(dim));
   while (is_blank(*sp)) sp++;
   double scale = 1;
   int d = dim;
   if (*sp && rig_unit_lookup(sp, &d, &scale) != 0)
-    return rig_fail(err, SKOG_EFORMAT, "%s:%d: %s: unknown unit '%s' (known: " UNIT_LIST ")",
+    return tool_fail(err, SKOG_EFORMAT, "%s:%d: %s: unknown unit '%s' (known: " UNIT_LIST ")",
                     t->name, a->line, a->key, sp);
   if (d != dim)
-    return rig_fail(err, SKOG_EFORMAT, "%s:%d: %s: unit '%s' is not a %s", t->name, a->line,
+    return tool_fail(err, SKOG_EFORMAT, "%s:%d: %s: unit '%s' is not a %s", t->name, a->line,
                     a->key, sp, rig_dim_name(dim));
   *si = v * scale;
   return SKOG_OK;
@@ -502,7 +466,7 @@ int rig_table_check_attrs(const rig_table *t, const char *const *known, skog_err
       size_t n = 0;
       for (const char *const *k = known; *k && n + 1 < sizeof list; k++)
         n += (size_t)snprintf(list + n, sizeof list - n, "%s%s", k == known ? "" : ", ", *k);
-      return rig_fail(err, SKOG_EKEY, "%s:%d: %s: unknown attribute (known: %s)", t->name,
+      return tool_fail(err, SKOG_EKEY, "%s:%d: %s: unknown attribute (known: %s)", t->name,
                       t->attr[a].line, t->attr[a].key, list);
     }
   }

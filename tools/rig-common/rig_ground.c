@@ -9,7 +9,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "rig_error.h"
+#include "tool_error.h"
 #include "tool_util.h"
 
 #define HALF_WIDTH 5.0   /* m, across the rig: wider than any tyre */
@@ -31,10 +31,10 @@ double rig_ground_top(const rig_ground *g) { return g->kind == RIG_GROUND_FLAT ?
 int rig_ground_build(const rig_ground *g, skog_terrain **out, skog_error *err) {
   *out = NULL;
   if (g->kind != RIG_GROUND_FLAT && !(g->height > 0 && g->height <= 1))
-    return rig_fail(err, SKOG_ERANGE, "%s height %g m is out of range: must be in (0, 1] m",
+    return tool_fail(err, SKOG_ERANGE, "%s height %g m is out of range: must be in (0, 1] m",
                     rig_ground_name(g->kind), g->height);
   if (!isfinite(g->offset) || fabs(g->offset) > 1000)
-    return rig_fail(err, SKOG_ERANGE, "offset %g m is out of range: must be within 1000 m",
+    return tool_fail(err, SKOG_ERANGE, "offset %g m is out of range: must be within 1000 m",
                     g->offset);
   skog_terrain *t = NULL;
   int rc = skog_terrain_create_plane(0, 0, 0, g->mu, &t, err);
@@ -72,18 +72,18 @@ int rig_ground_from_table(const rig_table *t, rig_ground *g, skog_error *err) {
   g->offset = 0;
   g->mu = 0.8;
   if (!test)
-    return rig_fail(err, SKOG_EKEY,
+    return tool_fail(err, SKOG_EKEY,
                     "%s:%d: no '#: test = ...' attribute (flat, step, cleat or area)", t->name,
                     t->header_line);
   if (strcmp(test->value, "area") != 0 && rig_ground_kind(test->value, &g->kind) != 0)
-    return rig_fail(err, SKOG_EFORMAT, "%s:%d: test: '%.40s' is not flat, step, cleat or area",
+    return tool_fail(err, SKOG_EFORMAT, "%s:%d: test: '%.40s' is not flat, step, cleat or area",
                     t->name, test->line, test->value);
   int rc = rig_table_attr_quantity(t, "height", RIG_DIM_LENGTH, g->height, &g->height, err);
   if (rc == SKOG_OK) rc = rig_table_attr_quantity(t, "offset", RIG_DIM_LENGTH, 0, &g->offset, err);
   if (rc != SKOG_OK) return rc;
   if (g->kind != RIG_GROUND_FLAT && !(g->height > 0 && g->height <= 1)) {
     const rig_attr *h = rig_table_attr(t, "height");
-    return rig_fail(err, SKOG_ERANGE, "%s:%d: height: %g m is out of range: must be in (0, 1] m",
+    return tool_fail(err, SKOG_ERANGE, "%s:%d: height: %g m is out of range: must be in (0, 1] m",
                     t->name, h ? h->line : t->header_line, g->height);
   }
   return SKOG_OK;

@@ -95,10 +95,8 @@ int rig_table_check_attrs(const rig_table *t, const char *const *known, skog_err
 int rig_unit_lookup(const char *unit, int *dim, double *scale);
 const char *rig_dim_name(int dim); /* "length", "force", ... */
 const char *rig_dim_si_unit(int dim); /* "m", "N", ... ("-" for none) */
-/* The strict decimal grammar of the tables (and of .tir files): optional
- * sign, digits with optional '.' and fraction, optional exponent. No nan,
- * inf, hex or blanks. 0, -1 for not a number, -2 for overflow. */
-int rig_parse_number(const char *s, size_t n, double *out);
+/* The tables' numbers are tool_parse_number's (tools/shared/tool_number.h):
+ * the strict decimal grammar of .tir files, whatever the locale. */
 
 #ifdef __cplusplus
 }

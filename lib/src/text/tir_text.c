@@ -8,7 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "error_report.h"
+#include "../error_report.h"
 
 int sk_tir_upper(int c) { return (c >= 'a' && c <= 'z') ? c - 'a' + 'A' : c; }
 

@@ -7,7 +7,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "rig_error.h"
+#include "tool_error.h"
 
 #define PRESS_DT 1e-3 /* s; the step at rest does not depend on it */
 
@@ -18,7 +18,7 @@ static int contact_at(rig_press *p, double z, int *contact, skog_error *err) {
   skog_tyre_reset(p->tyre);
   int rc = skog_tyre_step(p->tyre, p->ground, &w, PRESS_DT, &o);
   p->evaluations++;
-  if (rc != SKOG_OK) return rig_fail(err, rc, "tyre step failed at hub height %g m (%s)", z, skog_strerror(rc));
+  if (rc != SKOG_OK) return tool_fail(err, rc, "tyre step failed at hub height %g m (%s)", z, skog_strerror(rc));
   *contact = o.elements_in_contact > 0;
   return SKOG_OK;
 }
@@ -29,7 +29,7 @@ int rig_press_init(rig_press *p, const skog_tyre_params *params, const skog_terr
   p->ground = ground;
   p->x = x;
   int rc = skog_tyre_params_get(params, "UNLOADED_RADIUS", &p->r0);
-  if (rc != SKOG_OK) return rig_fail(err, rc, "tyre has no UNLOADED_RADIUS");
+  if (rc != SKOG_OK) return tool_fail(err, rc, "tyre has no UNLOADED_RADIUS");
   rc = skog_tyre_create(params, &p->tyre, err);
   if (rc != SKOG_OK) return rc;
   p->max_delta = 0.6 * p->r0;
@@ -41,7 +41,7 @@ int rig_press_init(rig_press *p, const skog_tyre_params *params, const skog_terr
   if ((rc = contact_at(p, hi, &c_hi, err)) != SKOG_OK || (rc = contact_at(p, lo, &c_lo, err)) != SKOG_OK)
     goto fail;
   if (c_hi || !c_lo) {
-    rc = rig_fail(err, SKOG_EINVAL, "cannot find the first contact of the tyre with the ground");
+    rc = tool_fail(err, SKOG_EINVAL, "cannot find the first contact of the tyre with the ground");
     goto fail;
   }
   for (int it = 0; it < 200; it++) {
@@ -73,10 +73,10 @@ int rig_press_retyre(rig_press *p, const skog_tyre_params *params, skog_error *e
 }
 
 int rig_press_at(rig_press *p, double delta, skog_tyre_output *out, skog_error *err) {
-  if (!isfinite(delta)) return rig_fail(err, SKOG_EINVAL, "deflection is not finite");
+  if (!isfinite(delta)) return tool_fail(err, SKOG_EINVAL, "deflection is not finite");
   /* deeper, the hub nears the ground and the tyre bottoms: no data */
   if (delta > p->max_delta)
-    return rig_fail(err, SKOG_ERANGE,
+    return tool_fail(err, SKOG_ERANGE,
                     "deflection %.6g m is more than the tyre can take (at most %.3g m, 0.6 of its radius)",
                     delta, p->max_delta);
   skog_wheel_state w = SKOG_WHEEL_STATE_INIT;
@@ -85,7 +85,7 @@ int rig_press_at(rig_press *p, double delta, skog_tyre_output *out, skog_error *
   int rc = skog_tyre_step(p->tyre, p->ground, &w, PRESS_DT, out);
   p->evaluations++;
   if (rc != SKOG_OK)
-    return rig_fail(err, rc, "tyre step failed at deflection %g m (%s)", delta, skog_strerror(rc));
+    return tool_fail(err, rc, "tyre step failed at deflection %g m (%s)", delta, skog_strerror(rc));
   return SKOG_OK;
 }
 
@@ -100,7 +100,7 @@ int rig_press_force(rig_press *p, double delta, double *fz, double *fx, skog_err
 int rig_press_bracket(rig_press *p, double load, double step, double *lo, double *hi,
                       skog_error *err) {
   if (!(load > 0) || !isfinite(load))
-    return rig_fail(err, SKOG_ERANGE, "load %g N is out of range: must be > 0", load);
+    return tool_fail(err, SKOG_ERANGE, "load %g N is out of range: must be > 0", load);
   double a = 0, f = 0;
   int rc;
   for (;;) {
@@ -111,7 +111,7 @@ int rig_press_bracket(rig_press *p, double load, double step, double *lo, double
       return SKOG_OK;
     }
     if (b >= p->max_delta)
-      return rig_fail(err, SKOG_ERANGE,
+      return tool_fail(err, SKOG_ERANGE,
                       "load %g N is more than the tyre carries at %.3g m deflection (%.6g N)",
                       load, p->max_delta, f);
     a = b;

@@ -8,6 +8,7 @@
 #include <stdio.h>
 
 #include "skog/error.h"
+#include "tool_gnuplot.h" /* tool_gnuplot_quoted for the scripts */
 
 #ifdef __cplusplus
 extern "C" {
@@ -23,8 +24,6 @@ typedef struct {
 
 /* Starts a script that draws into png (width x height pixels). */
 int rig_plot_open(rig_plot *p, const char *png, int width, int height, skog_error *err);
-/* Writes s as a gnuplot single-quoted string. */
-void rig_plot_quoted(FILE *f, const char *s);
 /* Runs gnuplot on the script; the picture waits in its temporary. */
 int rig_plot_render(rig_plot *p, skog_error *err);
 /* The picture is complete; outset_publish puts it in place. */

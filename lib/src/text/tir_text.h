@@ -2,7 +2,13 @@
  * files: [SECTION] blocks, KEY = value lines, $ comments, single-quoted
  * strings), shared by the tyre property file (tyre_params.c) and the soil
  * file (soil_params.c). Lexing, numbers whatever the locale, units, the
- * file read into memory; each reader keeps its own keys and sections. */
+ * file read into memory; each reader keeps its own keys and sections.
+ *
+ * Also the line and number grammar of the tools' files (skog-sim's
+ * machine file, the rig tables, survey files): this folder is the one part
+ * of lib/src a tool may include (-Ilib/src/text); its objects go into the
+ * tools' archive (tools/shared/build.mk), never the library's other
+ * internals. Nothing here is exported by libskog. */
 #ifndef SK_TIR_TEXT_H
 #define SK_TIR_TEXT_H
 
