@@ -14,44 +14,15 @@
 
 /* --- create, reset, free ------------------------------------------------- */
 
-/* What the tyre relies on, checked again here because a parameter set can
- * reach create from code that filled the struct itself (tests do). */
-static int check_params(const struct skog_tyre_params *p, skog_error *err) {
-  const double *all = (const double *)(const void *)p;
-  for (size_t k = 0; k < sizeof *p / sizeof(double); k++)
-    if (!isfinite(all[k]))
-      return sk_fail(err, SKOG_EINVAL, "tyre parameter set: field %zu is not finite", k);
-  if (!(p->unloaded_radius > 0 && p->width > 0))
-    return sk_fail(err, SKOG_ERANGE, "tyre: UNLOADED_RADIUS and WIDTH must be > 0");
-  if (!(p->discs >= 1 && p->discs <= SK_DISCS_MAX && fmod(p->discs, 2.0) == 1.0))
-    return sk_fail(err, SKOG_ERANGE, "tyre: DISCS must be an odd whole number in [1, %d] (%g)",
-                   SK_DISCS_MAX, p->discs);
-  if (!(p->elements >= 8 && p->elements <= 1440 && p->elements == floor(p->elements)))
-    return sk_fail(err, SKOG_ERANGE, "tyre: ELEMENTS must be a whole number in [8, 1440] (%g)",
-                   p->elements);
-  if (p->reference_elements < 0 || p->reference_discs < 0)
-    return sk_fail(err, SKOG_ERANGE, "tyre: REFERENCE_ELEMENTS and REFERENCE_DISCS must be >= 0");
-  if (!(p->shoulder_drop >= 0 && p->shoulder_drop < p->unloaded_radius))
-    return sk_fail(err, SKOG_ERANGE, "tyre: SHOULDER_DROP must be in [0, UNLOADED_RADIUS)");
-  if (p->k1 < 0 || p->k2 < 0 || p->k_interradial < 0 || p->c_radial < 0 || p->c_tangential < 0)
-    return sk_fail(err, SKOG_ERANGE, "tyre: stiffnesses and dampings must be >= 0");
-  if (!(p->relaxation_length_x > 0 && p->relaxation_length_y > 0 && p->v_min > 0))
-    return sk_fail(err, SKOG_ERANGE,
-                   "tyre: RELAXATION_LENGTH_X, RELAXATION_LENGTH_Y and V_MIN must be > 0");
-  if (!(p->slip_a >= 0 && p->slip_b > 0 && p->lateral_k > 0 && p->mu_scale >= 0))
-    return sk_fail(err, SKOG_ERANGE, "tyre: SLIP_A >= 0, SLIP_B > 0, LATERAL_K > 0, MU_SCALE >= 0");
-  if (!(p->superellipse_n > 0 && p->contact_half_width >= 0 && p->element_area >= 0))
-    return sk_fail(err, SKOG_ERANGE,
-                   "tyre: SUPERELLIPSE_N > 0, CONTACT_HALF_WIDTH >= 0, ELEMENT_AREA >= 0");
-  return SKOG_OK;
-}
-
 int skog_tyre_create(const skog_tyre_params *params, skog_tyre **out, skog_error *err) {
   sk_clear_error(err);
   if (!out) return sk_fail(err, SKOG_EINVAL, "out is NULL");
   *out = NULL;
   if (!params) return sk_fail(err, SKOG_EINVAL, "tyre parameter set is NULL");
-  int rc = check_params(params, err);
+  /* What the tyre relies on, checked again here because a parameter set can
+   * reach create from code that filled the struct itself (tests do); the
+   * limits are the key table's (tyre_params.c), as load and set see them. */
+  int rc = sk_tyre_params_check(params, err);
   if (rc != SKOG_OK) return rc;
 
   skog_tyre *t = calloc(1, sizeof *t);

@@ -13,10 +13,6 @@
 #include "skog/tyre.h"
 #include "tyre_params.h"
 
-/* The most discs a tyre may have (DISCS; the step keeps per-disc states
- * on its stack). */
-#define SK_DISCS_MAX 15
-
 /* The wheel in the step's frames (model.md §1). */
 typedef struct {
   double c[3];     /* wheel centre */

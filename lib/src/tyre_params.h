@@ -43,6 +43,16 @@ struct skog_tyre_params {
 /* Added by tyre_params.c (append-only below this line). */
 #include <stdio.h>
 
+/* The most discs a tyre may have: DISCS's maximum in the key table
+ * (tyre_params.c), and the size of the step's per-disc states on its stack
+ * (tyre.c). */
+#define SK_DISCS_MAX 15
+
+/* The set against the key table (every key in its range) and the
+ * cross-field rules: what skog_tyre_create checks before it builds a tyre.
+ * SKOG_OK, or SKOG_ERANGE/SKOG_EINVAL naming the key. */
+int sk_tyre_params_check(const skog_tyre_params *params, skog_error *err);
+
 /* The key table, read-only, for tests, tools and the docs: one row per key
  * of the property file, in the order of docs/formats/tyre.md. */
 typedef struct {

@@ -1,4 +1,6 @@
-/* skog_tyre_params_save: a parameter set as a tyre property file, written
+/* The tyre property file written: sk_tyre_params_write, every key of the
+ * table at full precision, and skog_tyre_params_save: a parameter set as a
+ * tyre property file, written
  * whole (a temporary beside the target, renamed when complete, as
  * skog_terrain_save does). The text is sk_tyre_params_write's, which the
  * loader reads back bit-exactly; the caller's comment goes first, as "$"
@@ -12,7 +14,31 @@
 #include "error_report.h"
 #include "file_replace.h"
 #include "text/tir_text.h"
-#include "tyre_params.h"
+#include "tyre_keys.h"
+
+int sk_tyre_params_write(const skog_tyre_params *params, FILE *f, const char *title) {
+  if (!params || !f) return SKOG_EINVAL;
+  char clean[SK_TIR_MAX_LINE / 2];
+  if (title) sk_tir_printable(clean, sizeof clean, title, strlen(title));
+  fprintf(f, "$ Skog five-disc tyre property file (docs/formats/tyre.md)%s%s\n",
+          title ? ": " : "", title ? clean : "");
+  fprintf(f, "[MDI_HEADER]\nFILE_TYPE = 'tir'\nFILE_VERSION = 1.0\nFILE_FORMAT = 'ASCII'\n");
+  fprintf(f, "[UNITS]\nLENGTH = 'meter'\nFORCE = 'newton'\nANGLE = 'radians'\nMASS = 'kg'\n"
+             "TIME = 'second'\n");
+  for (int sec = SEC_MODEL; sec < SEC_COUNT; sec++) {
+    fprintf(f, "[%s]\n", sk_tyre_section_names[sec]);
+    if (sec == SEC_MODEL) fprintf(f, "PROPERTY_FILE_FORMAT = '" SK_TYRE_PROPERTY_FILE_FORMAT "'\n");
+    for (size_t i = 0; i < SK_TYRE_NKEYS; i++) {
+      const sk_tyre_key *k = &sk_tyre_keys[i];
+      if (k->section != sec) continue;
+      char num[40];
+      sk_tir_format_number(num, sizeof num, sk_tyre_field_get(params, k));
+      fprintf(f, "%-20s = %-24s $ %s%s%s\n", k->name, num, k->unit, k->unit[0] ? ", " : "",
+              k->meaning);
+    }
+  }
+  return (fflush(f) == 0 && !ferror(f)) ? SKOG_OK : SKOG_EIO;
+}
 
 /* The comment, one "$ " line for each of its lines, unprintable bytes
  * replaced as the loader's messages show them. */
