@@ -100,8 +100,9 @@ UNINSTALL_FILES :=
 # Before the rules that list TEST_PROGS, BENCH_PROGS and BINS: the parts'
 # additions must be in those lists when the prerequisites are read. The
 # layers in order, each using only those before it: the library, the code
-# the tools share (tools/shared, then tools/rig-common), then the programs.
-TOOLS_LAYERED := tools/shared/build.mk tools/rig-common/build.mk
+# the tools share (tools/shared, tools/rig-common, the LCM types and the
+# telemetry module), then the programs, which use only what came before.
+TOOLS_LAYERED := tools/shared/build.mk tools/rig-common/build.mk lcmtypes/build.mk tools/telemetry/build.mk
 -include python/build.mk $(TOOLS_LAYERED) \
   $(sort $(filter-out $(TOOLS_LAYERED),$(wildcard tools/*/build.mk)) $(wildcard plugins/*/build.mk))
 

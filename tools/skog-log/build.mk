@@ -1,6 +1,6 @@
 # skog-log: inspects LCM logs (docs/skog-log.md). $(BUILD)/bin/skog-log.
-# Included by the top-level Makefile (and by tools/telemetry/build.mk,
-# whose tests read logs back with this reader; the guard makes it once).
+# Included by the top-level Makefile, after tools/telemetry/build.mk, whose
+# tests read logs back with this reader and so have their rules here.
 #
 #   $(SL_CORE_OBJ)   everything but main.c: the bounded log reader, the
 #                    type registry and decoder, the commands
@@ -46,5 +46,21 @@ $(BUILD)/fuzz/fuzz_skog_log_%: tests/fuzz/fuzz_skog_log_%.c tests/fuzz/fuzz_skog
 	$(CLANG) -std=c11 $(CPPFLAGS) -I$(SL_DIR) $(LCMTYPES_INC) $(FUZZ_FLAGS) -Wno-cast-function-type \
 	  -DFUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION -fsanitize=fuzzer $< $(SL_CORE_SRC) $(LCMTYPES_GEN_C) -o $@ $(LCM_LIBS) -lm
 	printf 'exec sh %s %s\n' $(abspath scripts/fuzz-run.sh) $(abspath $@) > $@.sh
+
+# tools/telemetry's unit tests and bench: the module, the demo machine,
+# this reader (to read back what was written) and libskog. These rules win over
+# the generic ones, which link libskog alone.
+TEL_TEST_DEPS := $(TEL_DEMO_OBJ) $(SKOG_TELEMETRY_A) $(TOOLS_SHARED_A) $(SL_CORE_OBJ) $(LCMTYPES_A) $(LIB_A)
+TEL_TEST_LIBS := $(TEL_DEMO_OBJ) $(SL_CORE_OBJ) $(SKOG_TELEMETRY_LIBS) $(TOOLS_SHARED_A) $(LIB_A) $(LIB_LIBS) -lpthread
+
+$(BUILD)/tests/test_telemetry%: tests/unit/test_telemetry%.c tests/unit/test_util.h $(TEL_TEST_DEPS)
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) -Ilib/src -I$(SL_DIR) $(SKOG_TELEMETRY_INC) $(CFLAGS_ALL) $< -o $@ \
+	  $(LDFLAGS_ALL) $(TEL_TEST_LIBS) -lcmocka
+
+$(BUILD)/bench/bench_telemetry: tests/bench/bench_telemetry.c $(TEL_TEST_DEPS)
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) -I$(SL_DIR) $(SKOG_TELEMETRY_INC) $(CFLAGS_ALL) $< -o $@ \
+	  $(LDFLAGS_ALL) $(TEL_TEST_LIBS)
 
 endif

@@ -8,18 +8,18 @@
 # terrain and tyre parameter objects cross between them) and loads the
 # plug-in with dlopen, so it builds whether or not the plug-in does.
 
-# LCM telemetry (--lcm) through tools/telemetry, when it is there; its
-# build.mk is guarded, so including it here first is harmless.
-ifneq ($(wildcard tools/telemetry/build.mk),)
-include tools/telemetry/build.mk
+# LCM telemetry (--lcm) through tools/telemetry, when it is there (the
+# top-level Makefile reads it before the programs).
+ifdef SKOG_TELEMETRY_MK
 SKOG_SIM_TEL_CFLAGS := -DSKOG_SIM_TELEMETRY=1 $(SKOG_TELEMETRY_INC)
 SKOG_SIM_TEL_LIBS   := $(SKOG_TELEMETRY_LIBS)
 SKOG_SIM_TEL_DEPS   := $(SKOG_TELEMETRY_A) $(LCMTYPES_A)
 endif
 
 SKOG_SIM          := $(BUILD)/bin/skog-sim
-# tools/skog-track/build.mk sets the same; this file is read first
-SKOG_TRACK        := $(BUILD)/bin/skog-track
+# skog-track (tools/skog-track/build.mk builds it) makes the demo's and the
+# bench's stony track when track 5 is not there
+SKOG_SIM_TRACK_TOOL := $(BUILD)/bin/skog-track
 SKOG_SIM_SRC      := $(sort $(wildcard tools/skog-sim/*.c))
 SKOG_SIM_OBJ      := $(patsubst tools/skog-sim/%.c,$(BUILD)/tools/skog-sim/%.o,$(SKOG_SIM_SRC))
 SKOG_SIM_CORE_OBJ := $(filter-out $(BUILD)/tools/skog-sim/main.o,$(SKOG_SIM_OBJ))
@@ -73,9 +73,9 @@ FORWARDER_THREADS ?= $(shell nproc 2>/dev/null || echo 1)
 FORWARDER_RUN = $(SKOG_SIM) --machine machines/valmet840.machine --track $(FORWARDER_TRACK) \
                 --speed $(FORWARDER_SPEED) --follow-line --threads $(FORWARDER_THREADS) --quiet
 
-$(FORWARDER_DEMO_DIR)/stony-track.grid: $(SKOG_TRACK)
+$(FORWARDER_DEMO_DIR)/stony-track.grid: $(SKOG_SIM_TRACK_TOOL)
 	@mkdir -p $(@D)
-	$(SKOG_TRACK) stones --length 25 --width 5 --cell 0.02 --count 40 --hmin 0.1 --hmax 0.4 --seed 5 -o $@
+	$(SKOG_SIM_TRACK_TOOL) stones --length 25 --width 5 --cell 0.02 --count 40 --hmin 0.1 --hmax 0.4 --seed 5 -o $@
 
 .PHONY: run-forwarder-demo
 run-forwarder-demo: $(SKOG_SIM) $(SKOG_SIM_PLUGIN) $(FORWARDER_TRACK)
@@ -95,12 +95,12 @@ run-forwarder-demo: $(SKOG_SIM) $(SKOG_SIM_PLUGIN) $(FORWARDER_TRACK)
 # like the unit test; the track is track 5 when it is there at run time,
 # else the bench makes the stony demo track with skog-track.
 $(BUILD)/bench/bench_forwarder: tests/bench/bench_forwarder.c $(SKOG_SIM_CORE_OBJ) $(BUILD)/lib/libskog.so $(TOOLS_SHARED_A) \
-                                $(SKOG_TRACK) $(SKOG_SIM_TEL_DEPS)
+                                $(SKOG_SIM_TRACK_TOOL) $(SKOG_SIM_TEL_DEPS)
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) $(SKOG_SIM_CFLAGS) $(CFLAGS_ALL) \
 	  -DFORWARDER_PLUGIN='"$(abspath $(SKOG_SIM_PLUGIN))"' -DFORWARDER_TOP='"$(abspath .)"' \
 	  -DFORWARDER_BENCH_TRACK='"$(abspath $(BUILD))/tracks/track5.grid"' \
-	  -DFORWARDER_SKOG_TRACK='"$(abspath $(SKOG_TRACK))"' \
+	  -DFORWARDER_SKOG_TRACK='"$(abspath $(SKOG_SIM_TRACK_TOOL))"' \
 	  $< $(SKOG_SIM_CORE_OBJ) -o $@ $(LDFLAGS_ALL) $(SKOG_SIM_LIBS) -Wl,-rpath,'$(abspath $(BUILD))/lib'
 
 # --- soft ground (issue 12): the laden forwarder at 100 and 300 kPa on the

@@ -6,17 +6,16 @@
 #   $(TEL_DEMO)           skog-telemetry-demo: steps 8 default tyres on a
 #                         stony grid and publishes, without skog-sim
 #   $(TEL_LISTEN)         skog-telemetry-listen: a live subscriber for tests
-#   tests/unit/test_telemetry*.c, tests/bench/bench_telemetry.c
 #
 # A part that publishes (skog-sim) compiles with $(SKOG_TELEMETRY_INC) and
-# links $(SKOG_TELEMETRY_LIBS); it includes this file first (the guard
-# makes that harmless) so that the variables exist when its rules are read.
+# links $(SKOG_TELEMETRY_LIBS). The top-level Makefile reads this file with
+# the shared tools code, before any program's; the tests that read what it
+# wrote with skog-log's reader have their rules in tools/skog-log/build.mk.
 
 ifndef SKOG_TELEMETRY_MK
 SKOG_TELEMETRY_MK := 1
 
 include lcmtypes/build.mk
-include tools/skog-log/build.mk
 
 TEL_DIR   := tools/telemetry
 TEL_BUILD := $(BUILD)/tools/telemetry
@@ -57,20 +56,5 @@ $(TEL_LISTEN): $(TEL_BUILD)/telemetry_listen.o $(TOOLS_SHARED_A) $(LCMTYPES_A)
 	@mkdir -p $(@D)
 	$(CC) $(LDFLAGS_ALL) -o $@ $< $(TOOLS_SHARED_A) $(LCMTYPES_A) $(LCM_LIBS) -lm
 
-# Unit tests and the bench: the module, the demo machine, skog-log's
-# reader (to read back what was written) and libskog. These rules win over
-# the generic ones, which link libskog alone.
-TEL_TEST_DEPS := $(TEL_DEMO_OBJ) $(SKOG_TELEMETRY_A) $(TOOLS_SHARED_A) $(SL_CORE_OBJ) $(LCMTYPES_A) $(LIB_A)
-TEL_TEST_LIBS := $(TEL_DEMO_OBJ) $(SL_CORE_OBJ) $(SKOG_TELEMETRY_LIBS) $(TOOLS_SHARED_A) $(LIB_A) $(LIB_LIBS) -lpthread
-
-$(BUILD)/tests/test_telemetry%: tests/unit/test_telemetry%.c tests/unit/test_util.h $(TEL_TEST_DEPS)
-	@mkdir -p $(@D)
-	$(CC) $(CPPFLAGS) -Ilib/src -I$(SL_DIR) $(SKOG_TELEMETRY_INC) $(CFLAGS_ALL) $< -o $@ \
-	  $(LDFLAGS_ALL) $(TEL_TEST_LIBS) -lcmocka
-
-$(BUILD)/bench/bench_telemetry: tests/bench/bench_telemetry.c $(TEL_TEST_DEPS)
-	@mkdir -p $(@D)
-	$(CC) $(CPPFLAGS) -I$(SL_DIR) $(SKOG_TELEMETRY_INC) $(CFLAGS_ALL) $< -o $@ \
-	  $(LDFLAGS_ALL) $(TEL_TEST_LIBS)
 
 endif
