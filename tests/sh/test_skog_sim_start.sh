@@ -6,7 +6,10 @@
 #   within 1 %.
 # - Track 5 (stones): the vertical forces equal the weight within 1 % at
 #   t = 0, and parked they stay within 1 % for the first second (a dropped
-#   machine swings by tens of per cent).
+#   machine swings by tens of per cent). The tyre-frame Fz do not (each is
+#   normal to the ground under its tyre): the summary's start_vertical_N
+#   splits the vertical sum into the Fz's vertical parts and friction's,
+#   which close to 0.01 % of the weight.
 # - The summary's per-wheel peak and mean Fz are skog-log stats' max and
 #   mean of fz[i] over the run's log, to the summary's rounding: both are
 #   over every step.
@@ -52,6 +55,19 @@ done
 sim --track "$track5" --speed 0 --time 1 --payload 12000 --csv "$tmp/t5.csv" --summary "$tmp/t5.txt"
 w=$(awk '$1 == "weight_N" { print $2 }' "$tmp/t5.txt")
 check "$tmp/t5.csv" "$w" 0 0.01 1 "track 5, 12000 kg"
+# Why the tyre-frame sum is not the weight on track 5: each Fz is normal
+# to the ground under its tyre; its vertical part (Fz times the slope's
+# cosine) and friction's (Fx, Fy along their axes of the tyre frame,
+# model.md §1) add up to the vertical sum, which is the weight.
+awk -v w="$w" '$1 == "start_sum_fz_N" { fz = $2 }
+  $1 == "start_vertical_N" { v = $2; n = $4; f = $12; rest = $14 + 0; slope = $17 }
+  END {
+    printf "track 5, 12000 kg: sum Fz %.1f N (%+.2f %% of the weight) = vertical %.1f N: normal %.1f N (%+.2f %%) + friction %.1f N (%+.2f %%), %+.1f N left; steepest ground %s deg\n",
+      fz, 100 * (fz - w) / w, v, n, 100 * (n - w) / w, f, 100 * f / w, rest, slope
+    if (v == "" || n == "" || f == "") { print "FAIL: no start_vertical_N line"; exit 1 }
+    if (rest > 0.0001 * w || rest < -0.0001 * w) { print "FAIL: the vertical sum is not its normal and friction parts"; exit 1 }
+    if ((fz - w) / w > -0.01) { print "FAIL: the tyre-frame sum is within 1 % here: the test no longer shows the slopes"; exit 1 }
+  }' "$tmp/t5.txt" || exit 1
 
 # The summary against skog-log stats of the same run.
 sim --track "$track5" --speed 1 --follow-line --time 3 --payload 12000 --summary "$tmp/run.txt" --lcm "$tmp/run.lcm"

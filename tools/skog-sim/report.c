@@ -37,6 +37,14 @@ void run_write_summary(FILE *f, const sim *s, const sim_config *cfg, const run_r
             cfg->drop + 0.002);
   fprintf(f, "start_sum_fz_N      %.1f (tyre frames; world vertical %.1f)\n", r->start_sum_fz,
           r->start_sum_vertical);
+  /* The vertical sum is the one that must equal the weight: each tyre's Fz
+   * is normal to the ground under it, so on slopes it carries the weight
+   * only with its cosine, and friction carries the rest. */
+  fprintf(f, "start_vertical_N    %.1f = %.1f (each Fz times its slope's cosine) + %.1f (friction) "
+             "%+.1f; steepest ground %.1f deg\n",
+          r->start_sum_vertical, r->start_sum_vertical_normal, r->start_sum_vertical_friction,
+          r->start_sum_vertical - r->start_sum_vertical_normal - r->start_sum_vertical_friction,
+          r->start_max_slope * 180 / TOOL_PI);
   fprintf(f, "heading_deg         %.3f\n", s->cfg.heading * 180 / TOOL_PI);
   fprintf(f, "speed_mps           %.3f\n", cfg->speed);
   fprintf(f, "dt_s                %.6g\n", cfg->dt);

@@ -180,6 +180,9 @@ int run_simulation(sim *s, const run_options *o, run_result *r, skog_error *err)
     sim_wheel_out w;
     sim_wheel(s, i, &w); /* t = 0: what the start left (zero when dropped) */
     r->start_sum_fz += w.fz, r->start_sum_vertical += w.fz_world;
+    r->start_sum_vertical_normal += w.fz_world_normal;
+    r->start_sum_vertical_friction += w.fz_world_friction;
+    if (w.slope > r->start_max_slope) r->start_max_slope = w.slope;
   }
   if (csv.f) csv_row(csv.f, s, &r->angles, sim_clearance(s));
   if (keep_row(r, s)) {

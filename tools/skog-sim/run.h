@@ -43,6 +43,9 @@ typedef struct {
   double min_clearance;
   double final_sum_fz;
   double start_sum_fz, start_sum_vertical; /* at t = 0: tyre frames, world vertical */
+  /* start_sum_vertical's parts: the Fz's (each times its slope's cosine),
+   * friction's; and the steepest ground under a wheel */
+  double start_sum_vertical_normal, start_sum_vertical_friction, start_max_slope;
   double wall_seconds;
   /* for the plots: distance and each angle at every CSV row */
   size_t nrows, cap;

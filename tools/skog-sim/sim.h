@@ -53,6 +53,12 @@ void sim_config_default(sim_config *c);
 typedef struct {
   double fx, fy, fz;       /* N, tyre frame (ISO 8855) */
   double fz_world;         /* N, the ground's force on the wheel, world z (vertical) */
+  /* fz_world in its parts: fz's own (fz times the cosine of the ground's
+   * slope under the wheel, the tyre frame's z being the ground's normal)
+   * and friction's (fx's and fy's vertical parts, each along its axis of
+   * the tyre frame of docs/model.md §1) */
+  double fz_world_normal, fz_world_friction; /* N */
+  double slope;            /* rad: the ground normal's tilt from the vertical */
   double slip, slip_angle; /* -, rad */
   double deflection;       /* m */
   double area_superellipse, area_elements; /* m^2 */

@@ -131,6 +131,21 @@ void sim_contact_wheel(const sim *s, int i, sim_wheel_out *out) {
     skog_tyre_output o = SKOG_TYRE_OUTPUT_INIT;
     if (s->plugin.api->output(s->plugin.inst, s->plugin.index[i], &o) != SKOG_OK) return;
     out->fx = o.fx, out->fy = o.fy, out->fz = o.fz, out->fz_world = o.force[2];
+    /* the tyre frame of the output (model.md §1): z_t the contact normal,
+     * x_t = normalize(a x z_t), y_t = z_t x x_t */
+    const double *n = o.contact_normal;
+    dVector3 a;
+    dBodyVectorToWorld(wb, s->machine.wheels[i].axis[0], s->machine.wheels[i].axis[1],
+                       s->machine.wheels[i].axis[2], a);
+    double xt[3] = {a[1] * n[2] - a[2] * n[1], a[2] * n[0] - a[0] * n[2], a[0] * n[1] - a[1] * n[0]};
+    double len = sqrt(sim_dot(xt, xt));
+    if (o.elements_in_contact > 0 && len > 1e-9) {
+      for (int k = 0; k < 3; k++) xt[k] /= len;
+      double yt_z = n[0] * xt[1] - n[1] * xt[0];
+      double nz = n[2] < -1 ? -1 : n[2] > 1 ? 1 : n[2];
+      out->fz_world_normal = o.fz * nz, out->slope = acos(nz);
+      out->fz_world_friction = o.fx * xt[2] + o.fy * yt_z;
+    }
     out->slip = o.slip_ratio, out->slip_angle = o.slip_angle;
     out->deflection = o.deflection;
     out->area_superellipse = o.area_superellipse, out->area_elements = o.area_elements;
@@ -152,6 +167,7 @@ void sim_contact_wheel(const sim *s, int i, sim_wheel_out *out) {
                      s->machine.wheels[i].axis[2], a);
   tyre_frame(a, x, y);
   out->fx = sim_dot(F, x), out->fy = sim_dot(F, y), out->fz = F[2], out->fz_world = F[2];
+  out->fz_world_normal = F[2]; /* ODE's contact: fz is the vertical itself */
   out->deflection = s->contact_depth[i];
   out->in_contact = n;
   /* slip as the Skog tyre defines it, from the rolling radius r0 - depth */
