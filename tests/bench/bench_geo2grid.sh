@@ -1,6 +1,6 @@
 #!/bin/sh
 # geo2grid bench: 10^5 to 10^7 survey points of the analytic stone field
-# (tools/geo2grid/tests/stone_field.h: 25 m x 5 m, 20 paraboloid stones)
+# (tests/geo2grid/stone_field.h: 25 m x 5 m, 20 paraboloid stones)
 # onto a 2 cm grid (1251 x 251 nodes), beside GDAL's gdal_grid -a linear on
 # the same points. Prints seconds, points per second, peak memory and the
 # height error of each grid against the analytic surface. Asserts nothing

@@ -15,6 +15,8 @@
 # them; the gradient fit is C++ (Eigen); Qhull triangulates.
 
 G2G_DIR     := tools/geo2grid
+# its tests, their helpers (stone_field.c, g2g_synth.c) and data: one home
+G2G_TESTS_DIR := tests/geo2grid
 G2G_BUILD   := $(BUILD)/geo2grid
 G2G_C_SRC   := $(filter-out $(G2G_DIR)/main.c,$(sort $(wildcard $(G2G_DIR)/*.c)))
 G2G_CXX_SRC := $(sort $(wildcard $(G2G_DIR)/*.cpp))
@@ -42,7 +44,7 @@ $(G2G_BUILD)/%.o: $(G2G_DIR)/%.cpp $(G2G_HDR)
 	@mkdir -p $(@D)
 	$(CXX) $(CPPFLAGS) $(G2G_EIGEN) $(CXXFLAGS_ALL) -c $< -o $@
 
-$(G2G_BUILD)/tests/%.o: $(G2G_DIR)/tests/%.c $(wildcard $(G2G_DIR)/tests/*.h) $(G2G_HDR) $(LIB_HDR)
+$(G2G_BUILD)/tests/%.o: $(G2G_TESTS_DIR)/%.c $(wildcard $(G2G_TESTS_DIR)/*.h) $(G2G_HDR) $(LIB_HDR)
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) -I$(G2G_DIR) -Itests/unit $(CFLAGS_ALL) -c $< -o $@
 
