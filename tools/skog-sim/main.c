@@ -4,6 +4,7 @@
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -94,112 +95,160 @@ static double number(const char *opt, const char *v) {
   return x;
 }
 
-int main(int argc, char **argv) {
+/* --- the command line ------------------------------------------------------ */
+
+/* What the options fill. */
+typedef struct {
   sim_config cfg;
-  sim_config_default(&cfg);
-  run_options ro = {0};
-  const char *rut = NULL;
-  ro.csv_interval = 0.01;
-  const char *lcm = NULL;
-  int quiet = 0, have_speed = 0;
-  (void)have_speed;
+  run_options ro;
+  const char *rut, *lcm;
+  int quiet;
+} cli;
+
+/* The options that need more than a path or a number in a range. */
+static void opt_speed(cli *c, const char *a, const char *v) {
+  c->cfg.speed = number(a, v);
+  if (!(c->cfg.speed == 0 || (c->cfg.speed >= 0.2 && c->cfg.speed <= 1.5)))
+    die(2, "--speed: %s m/s: must be 0 (parked) or 0.2 to 1.5", v);
+}
+static void opt_contact(cli *c, const char *a, const char *v) {
+  (void)a;
+  if (strcmp(v, "skog") == 0) c->cfg.contact = SIM_CONTACT_SKOG;
+  else if (strcmp(v, "ode") == 0) c->cfg.contact = SIM_CONTACT_ODE;
+  else if (strcmp(v, "none") == 0) c->cfg.contact = SIM_CONTACT_NONE;
+  else die(2, "--contact: '%s': must be skog, ode or none", v);
+}
+static void opt_threads(cli *c, const char *a, const char *v) {
+  double n = number(a, v);
+  if (!(n >= 1 && n <= 64 && n == (int)n)) die(2, "--threads: %s: must be a whole number in [1, 64]", v);
+  c->cfg.threads = (int)n;
+}
+static void opt_solver(cli *c, const char *a, const char *v) {
+  (void)a;
+  if (strcmp(v, "step") == 0) c->cfg.solver = SIM_SOLVER_STEP;
+  else if (strcmp(v, "quick") == 0) c->cfg.solver = SIM_SOLVER_QUICK;
+  else die(2, "--solver: '%s': must be step or quick", v);
+}
+static void opt_heading(cli *c, const char *a, const char *v) {
+  double h = number(a, v);
+  if (fabs(h) > 360) die(2, "--heading: %s deg: must be in [-360, 360]", v);
+  c->cfg.heading = h * TOOL_PI / 180;
+  c->cfg.has_heading = 1;
+}
+static void opt_start(cli *c, const char *a, const char *v) {
+  char buf[128];
+  snprintf(buf, sizeof buf, "%s", v);
+  char *comma = strchr(buf, ',');
+  if (!comma) die(2, "--start: '%s': expected X,Y", v);
+  *comma = '\0';
+  c->cfg.start[0] = number(a, buf);
+  c->cfg.start[1] = number(a, comma + 1);
+  c->cfg.has_start = 1;
+}
+static void opt_tyre_set(cli *c, const char *a, const char *v) {
+  sim_config *cfg = &c->cfg;
+  const char *eq = strchr(v, '=');
+  if (!eq || eq == v || (size_t)(eq - v) >= sizeof cfg->tyre_key[0])
+    die(2, "--tyre-set: '%s': expected KEY=VALUE", v);
+  if (cfg->ntyre_set == SIM_MAX_TYRE_SET) die(2, "--tyre-set: more than %d", SIM_MAX_TYRE_SET);
+  int k = cfg->ntyre_set++;
+  memcpy(cfg->tyre_key[k], v, (size_t)(eq - v));
+  cfg->tyre_key[k][eq - v] = '\0';
+  cfg->tyre_value[k] = number(a, eq + 1);
+}
+
+/* Each option's row says what it takes and where it goes, as the machine
+ * file's key table (machine.c) does for its keys. */
+enum {
+  O_FLAG,   /* no value: the int at offset becomes 1 */
+  O_PATH,   /* a path or URL: the const char * at offset */
+  O_NUMBER, /* a number in [lo, hi] ((lo, hi] when lo_open): the double at offset */
+  O_CUSTOM  /* its own function */
+};
+typedef struct {
+  const char *name;
+  int kind;
+  size_t offset;
+  double lo, hi;
+  int lo_open;
+  const char *unit, *must; /* for the message: "--dt: 1 s: must be in [1e-5, 0.01]" */
+  void (*custom)(cli *c, const char *opt, const char *value);
+} option;
+
+#define AT(field) offsetof(cli, field)
+static const option options[] = {
+    {"--quiet", O_FLAG, AT(quiet), 0, 0, 0, NULL, NULL, NULL},
+    {"--follow-line", O_FLAG, AT(cfg.follow_line), 0, 0, 0, NULL, NULL, NULL},
+    {"--machine", O_PATH, AT(cfg.machine_path), 0, 0, 0, NULL, NULL, NULL},
+    {"--track", O_PATH, AT(cfg.track_path), 0, 0, 0, NULL, NULL, NULL},
+    {"--speed", O_CUSTOM, 0, 0, 0, 0, NULL, NULL, opt_speed},
+    {"--time", O_NUMBER, AT(ro.time_limit), 0, 1e5, 1, "s", "in (0, 1e5]", NULL},
+    {"--distance", O_NUMBER, AT(ro.distance_limit), 0, 1e5, 1, "m", "in (0, 1e5]", NULL},
+    {"--payload", O_NUMBER, AT(cfg.payload), 0, INFINITY, 0, "kg", "0 or more", NULL},
+    {"--contact", O_CUSTOM, 0, 0, 0, 0, NULL, NULL, opt_contact},
+    {"--dt", O_NUMBER, AT(cfg.dt), 1e-5, 0.01, 0, "s", "in [1e-5, 0.01]", NULL},
+    {"--csv", O_PATH, AT(ro.csv_path), 0, 0, 0, NULL, NULL, NULL},
+    {"--csv-interval", O_NUMBER, AT(ro.csv_interval), 0, 100, 1, "s", "in (0, 100]", NULL},
+    {"--lcm", O_PATH, AT(lcm), 0, 0, 0, NULL, NULL, NULL},
+    {"--steer", O_PATH, AT(cfg.steer_path), 0, 0, 0, NULL, NULL, NULL},
+    {"--plot", O_PATH, AT(ro.plot_prefix), 0, 0, 0, NULL, NULL, NULL},
+    {"--summary", O_PATH, AT(ro.summary_path), 0, 0, 0, NULL, NULL, NULL},
+    {"--plugin", O_PATH, AT(cfg.plugin_path), 0, 0, 0, NULL, NULL, NULL},
+    {"--threads", O_CUSTOM, 0, 0, 0, 0, NULL, NULL, opt_threads},
+    {"--solver", O_CUSTOM, 0, 0, 0, 0, NULL, NULL, opt_solver},
+    {"--settle", O_NUMBER, AT(cfg.settle), 0, 100, 0, "s", "in [0, 100]", NULL},
+    {"--drop", O_NUMBER, AT(cfg.drop), 0, 10, 0, "m", "in [0, 10]", NULL},
+    {"--heading", O_CUSTOM, 0, 0, 0, 0, NULL, NULL, opt_heading},
+    {"--start", O_CUSTOM, 0, 0, 0, 0, NULL, NULL, opt_start},
+    {"--drawbar", O_NUMBER, AT(cfg.drawbar), 0, 1e7, 0, "N", "in [0, 1e7]", NULL},
+    {"--tyre-set", O_CUSTOM, 0, 0, 0, 0, NULL, NULL, opt_tyre_set},
+    {"--mu", O_NUMBER, AT(cfg.ode_mu), 0, 10, 1, "", "in (0, 10]", NULL},
+    {"--soil", O_PATH, AT(cfg.soil_path), 0, 0, 0, NULL, NULL, NULL},
+    {"--rut", O_PATH, AT(rut), 0, 0, 0, NULL, NULL, NULL},
+};
+#undef AT
+
+static void parse_command_line(cli *c, int argc, char **argv) {
   for (int i = 1; i < argc; i++) {
     const char *a = argv[i];
     if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
       fputs(usage, stdout);
-      return 0;
+      exit(0);
     }
-    if (strcmp(a, "--quiet") == 0) {
-      quiet = 1;
-      continue;
-    }
-    if (strcmp(a, "--follow-line") == 0) {
-      cfg.follow_line = 1;
+    const option *o = NULL;
+    for (size_t k = 0; k < sizeof options / sizeof options[0] && !o; k++)
+      if (strcmp(a, options[k].name) == 0) o = &options[k];
+    if (o && o->kind == O_FLAG) {
+      *(int *)(void *)((char *)c + o->offset) = 1;
       continue;
     }
     if (strncmp(a, "--", 2) != 0) die(2, "'%s': unexpected argument (see --help)", a);
     if (i + 1 >= argc) die(2, "%s: needs a value (see --help)", a);
     const char *v = argv[++i];
-    if (strcmp(a, "--machine") == 0) cfg.machine_path = v;
-    else if (strcmp(a, "--track") == 0) cfg.track_path = v;
-    else if (strcmp(a, "--speed") == 0) {
-      cfg.speed = number(a, v);
-      have_speed = 1;
-      if (!(cfg.speed == 0 || (cfg.speed >= 0.2 && cfg.speed <= 1.5)))
-        die(2, "--speed: %s m/s: must be 0 (parked) or 0.2 to 1.5", v);
-    } else if (strcmp(a, "--time") == 0) {
-      ro.time_limit = number(a, v);
-      if (!(ro.time_limit > 0 && ro.time_limit <= 1e5)) die(2, "--time: %s s: must be in (0, 1e5]", v);
-    } else if (strcmp(a, "--distance") == 0) {
-      ro.distance_limit = number(a, v);
-      if (!(ro.distance_limit > 0 && ro.distance_limit <= 1e5)) die(2, "--distance: %s m: must be in (0, 1e5]", v);
-    } else if (strcmp(a, "--payload") == 0) {
-      cfg.payload = number(a, v);
-      if (cfg.payload < 0) die(2, "--payload: %s kg: must be 0 or more", v);
-    } else if (strcmp(a, "--contact") == 0) {
-      if (strcmp(v, "skog") == 0) cfg.contact = SIM_CONTACT_SKOG;
-      else if (strcmp(v, "ode") == 0) cfg.contact = SIM_CONTACT_ODE;
-      else if (strcmp(v, "none") == 0) cfg.contact = SIM_CONTACT_NONE;
-      else die(2, "--contact: '%s': must be skog, ode or none", v);
-    } else if (strcmp(a, "--dt") == 0) {
-      cfg.dt = number(a, v);
-      if (!(cfg.dt >= 1e-5 && cfg.dt <= 0.01)) die(2, "--dt: %s s: must be in [1e-5, 0.01]", v);
-    } else if (strcmp(a, "--csv") == 0) ro.csv_path = v;
-    else if (strcmp(a, "--csv-interval") == 0) {
-      ro.csv_interval = number(a, v);
-      if (!(ro.csv_interval > 0 && ro.csv_interval <= 100)) die(2, "--csv-interval: %s s: must be in (0, 100]", v);
-    } else if (strcmp(a, "--lcm") == 0) lcm = v;
-    else if (strcmp(a, "--steer") == 0) cfg.steer_path = v;
-    else if (strcmp(a, "--plot") == 0) ro.plot_prefix = v;
-    else if (strcmp(a, "--summary") == 0) ro.summary_path = v;
-    else if (strcmp(a, "--plugin") == 0) cfg.plugin_path = v;
-    else if (strcmp(a, "--threads") == 0) {
-      double n = number(a, v);
-      if (!(n >= 1 && n <= 64 && n == (int)n)) die(2, "--threads: %s: must be a whole number in [1, 64]", v);
-      cfg.threads = (int)n;
-    } else if (strcmp(a, "--solver") == 0) {
-      if (strcmp(v, "step") == 0) cfg.solver = SIM_SOLVER_STEP;
-      else if (strcmp(v, "quick") == 0) cfg.solver = SIM_SOLVER_QUICK;
-      else die(2, "--solver: '%s': must be step or quick", v);
-    } else if (strcmp(a, "--settle") == 0) {
-      cfg.settle = number(a, v);
-      if (!(cfg.settle >= 0 && cfg.settle <= 100)) die(2, "--settle: %s s: must be in [0, 100]", v);
-    } else if (strcmp(a, "--drop") == 0) {
-      cfg.drop = number(a, v);
-      if (!(cfg.drop >= 0 && cfg.drop <= 10)) die(2, "--drop: %s m: must be in [0, 10]", v);
-    } else if (strcmp(a, "--heading") == 0) {
-      double h = number(a, v);
-      if (fabs(h) > 360) die(2, "--heading: %s deg: must be in [-360, 360]", v);
-      cfg.heading = h * TOOL_PI / 180;
-      cfg.has_heading = 1;
-    } else if (strcmp(a, "--start") == 0) {
-      char buf[128];
-      snprintf(buf, sizeof buf, "%s", v);
-      char *comma = strchr(buf, ',');
-      if (!comma) die(2, "--start: '%s': expected X,Y", v);
-      *comma = '\0';
-      cfg.start[0] = number(a, buf);
-      cfg.start[1] = number(a, comma + 1);
-      cfg.has_start = 1;
-    } else if (strcmp(a, "--drawbar") == 0) {
-      cfg.drawbar = number(a, v);
-      if (!(cfg.drawbar >= 0 && cfg.drawbar <= 1e7)) die(2, "--drawbar: %s N: must be in [0, 1e7]", v);
-    } else if (strcmp(a, "--tyre-set") == 0) {
-      const char *eq = strchr(v, '=');
-      if (!eq || eq == v || (size_t)(eq - v) >= sizeof cfg.tyre_key[0])
-        die(2, "--tyre-set: '%s': expected KEY=VALUE", v);
-      if (cfg.ntyre_set == SIM_MAX_TYRE_SET) die(2, "--tyre-set: more than %d", SIM_MAX_TYRE_SET);
-      int k = cfg.ntyre_set++;
-      memcpy(cfg.tyre_key[k], v, (size_t)(eq - v));
-      cfg.tyre_key[k][eq - v] = '\0';
-      cfg.tyre_value[k] = number(a, eq + 1);
-    } else if (strcmp(a, "--mu") == 0) {
-      cfg.ode_mu = number(a, v);
-      if (!(cfg.ode_mu > 0 && cfg.ode_mu <= 10)) die(2, "--mu: %s: must be in (0, 10]", v);
-    } else if (strcmp(a, "--soil") == 0) cfg.soil_path = v;
-    else if (strcmp(a, "--rut") == 0) rut = v;
-    else die(2, "%s: unknown option (see --help)", a);
+    if (!o) die(2, "%s: unknown option (see --help)", a);
+    void *at = (char *)c + o->offset;
+    if (o->kind == O_PATH) {
+      *(const char **)at = v;
+    } else if (o->kind == O_NUMBER) {
+      double x = number(a, v);
+      if (!((o->lo_open ? x > o->lo : x >= o->lo) && x <= o->hi))
+        die(2, "%s: %s%s%s: must be %s", a, v, o->unit[0] ? " " : "", o->unit, o->must);
+      *(double *)at = x;
+    } else {
+      o->custom(c, a, v);
+    }
   }
+}
+
+int main(int argc, char **argv) {
+  cli c = {0};
+  sim_config_default(&c.cfg);
+  c.ro.csv_interval = 0.01;
+  parse_command_line(&c, argc, argv);
+  sim_config cfg = c.cfg;
+  run_options ro = c.ro;
+  const char *rut = c.rut, *lcm = c.lcm;
+  int quiet = c.quiet;
   if (!cfg.machine_path) die(2, "--machine FILE is required (see --help)");
   if (!cfg.track_path) die(2, "--track GRID is required (see --help)");
   if (rut && !cfg.soil_path) die(2, "--rut needs --soil");
