@@ -2,6 +2,7 @@
  * constant speed, integrated by CVODE (rig_dynamic.c); the force history
  * as CSV and PNG, the report's Fig. 46 (docs/skog-rig.md). */
 #include <math.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -97,80 +98,119 @@ static run_diff compare_runs(const rig_dyn_sample *a, size_t na, const rig_dyn_s
   return d;
 }
 
+/* The command's own options, one row each, as machine.c's key table drives
+ * its parser: a number in a range (lo_open excludes lo) into a field of the
+ * run's configuration, or a choice of two words into an int (1 for the
+ * first word). */
+typedef struct {
+  const char *name, *unit;
+  size_t field; /* offsetof(rig_dyn_config, ...), or of dyn_options for the choices */
+  double lo, hi;
+  int lo_open;
+  const char *word1, *word0; /* a choice: the word that gives 1, the one that gives 0 */
+  const char *choices;       /* the two, as the message lists them */
+} dyn_option;
+
+/* What the options fill beside the run's configuration. */
+typedef struct {
+  rig_dyn_config cfg;
+  int start_touch, check, spin_free;
+} dyn_options;
+
+#define CFG(f) offsetof(dyn_options, cfg.f)
+static const dyn_option dyn_options_table[] = {
+    {"--speed", "m/s", CFG(speed), 0, 20, 1, NULL, NULL, NULL},
+    {"--load", "N", CFG(load), 0, 1e6, 1, NULL, NULL, NULL},
+    {"--mass", "kg", CFG(mass), 0, 1e5, 1, NULL, NULL, NULL},
+    {"--inertia", "kg m2", CFG(inertia), 0, 1e4, 1, NULL, NULL, NULL},
+    {"--k-susp", "N/m", CFG(k_susp), 0, 1e9, 0, NULL, NULL, NULL},
+    {"--c-susp", "N s/m", CFG(c_susp), 0, 1e8, 0, NULL, NULL, NULL},
+    {"--from", "m", CFG(x_from), -1000, 1000, 0, NULL, NULL, NULL},
+    {"--to", "m", CFG(x_to), -1000, 1000, 0, NULL, NULL, NULL},
+    {"--sync-dt", "s", CFG(sync_dt), 1e-5, 0.01, 0, NULL, NULL, NULL},
+    {"--out-dt", "s", CFG(out_dt), 1e-5, 1, 0, NULL, NULL, NULL},
+    {"--rtol", "", CFG(rtol), 1e-10, 1e-3, 0, NULL, NULL, NULL},
+    {"--spin", NULL, offsetof(dyn_options, spin_free), 0, 0, 0, "free", "fixed", "free or fixed"},
+    {"--start", NULL, offsetof(dyn_options, start_touch), 0, 0, 0, "touch", "static", "static or touch"},
+};
+#undef CFG
+#define NDYN (sizeof dyn_options_table / sizeof dyn_options_table[0])
+
+static double *dyn_number(dyn_options *d, const dyn_option *o) {
+  return (double *)(void *)((char *)d + o->field);
+}
+
+/* The command line into c and d: 0, or an exit code (after the message),
+ * RIG_EXIT_OK with -1 in *help for --help. */
+static int dyn_parse(int argc, char **argv, rig_common *c, dyn_options *d, int *help) {
+  rig_dyn_config *cfg = &d->cfg;
+  for (int i = 1; i < argc; i++) {
+    const char *a = argv[i], *v;
+    int r = rig_common_option(c, argc, argv, &i, 1);
+    if (r < 0) return -r;
+    if (r) continue;
+    if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) return fputs(usage, stdout), *help = 1, RIG_EXIT_OK;
+    if (strcmp(a, "--check-coupling") == 0) { d->check = 1; continue; }
+    size_t k = 0;
+    while (k < NDYN && strcmp(a, dyn_options_table[k].name)) k++;
+    if (k == NDYN)
+      return rig_error(RIG_EXIT_USAGE, "dynamic: unknown option '%.40s' (see skog-rig dynamic --help)",
+                       a);
+    const dyn_option *o = &dyn_options_table[k];
+    if (!(v = rig_option_value(argc, argv, &i))) return RIG_EXIT_USAGE;
+    if (o->word1) {
+      if (strcmp(v, o->word1) && strcmp(v, o->word0))
+        return rig_error(RIG_EXIT_USAGE, "%s: '%.40s' is not %s", a, v, o->choices);
+      *(int *)(void *)((char *)d + o->field) = strcmp(v, o->word1) == 0;
+      continue;
+    }
+    if (rig_parse_double(a, v, dyn_number(d, o))) return RIG_EXIT_USAGE;
+  }
+  cfg->spin_free = d->spin_free;
+  int mass_given = cfg->mass != -1;
+  if (!mass_given) cfg->mass = cfg->load / cfg->gravity; /* a dead-weight rig */
+  for (size_t k = 0; k < NDYN; k++) {
+    const dyn_option *o = &dyn_options_table[k];
+    if (o->word1) continue;
+    double x = *dyn_number(d, o);
+    if (o->lo_open ? x > o->lo && x <= o->hi : x >= o->lo && x <= o->hi) continue;
+    const char *sp = *o->unit ? " " : "";
+    /* a mass derived from --load is --load's fault, not an option never given */
+    if (o->field == offsetof(dyn_options, cfg.mass) && !mass_given)
+      return rig_error(RIG_EXIT_USAGE,
+                       "--load: %g N makes a dead-weight mass of %g kg, above %g kg: give --mass", cfg->load,
+                       x, o->hi);
+    return rig_error(RIG_EXIT_USAGE, "%s: %g%s%s is out of range: must be in %c%g, %g]%s%s", o->name, x,
+                     sp, o->unit, o->lo_open ? '(' : '[', o->lo, o->hi, sp, o->unit);
+  }
+  if (!(cfg->x_to > cfg->x_from)) return rig_error(RIG_EXIT_USAGE, "--from, --to: need FROM < TO");
+  if (!(cfg->out_dt >= cfg->sync_dt))
+    return rig_error(RIG_EXIT_USAGE, "--out-dt: %g s is less than --sync-dt %g s", cfg->out_dt,
+                     cfg->sync_dt);
+  double steps = (cfg->x_to - cfg->x_from) / cfg->speed / cfg->sync_dt;
+  if (steps > 2e7)
+    return rig_error(RIG_EXIT_USAGE, "run too long: %.3g sync steps (at most 2e7)", steps);
+  return 0;
+}
+
 int rig_cmd_dynamic(int argc, char **argv) {
   if (rig_has_soil(argc, argv)) return rig_cmd_dynamic_soil(argc, argv);
   rig_common c = {0};
   c.ground = (rig_ground){RIG_GROUND_CLEAT, RIG_GROUND_DEFAULT_HEIGHT, 0, 0.8};
-  rig_dyn_config cfg = {0};
-  cfg.speed = 1.0, cfg.load = 30000, cfg.mass = -1, cfg.inertia = 60, cfg.k_susp = 0;
-  cfg.c_susp = 20000, cfg.gravity = 9.81, cfg.x_from = -1.5, cfg.x_to = 1.5;
-  cfg.sync_dt = 1e-3, cfg.out_dt = 5e-3, cfg.rtol = 1e-6, cfg.spin_free = 1;
-  int start_touch = 0, check = 0;
-  /* The numeric options and their ranges: lo_open excludes lo. */
-  struct {
-    const char *name, *unit;
-    double *slot, lo, hi;
-    int lo_open;
-  } nums[] = {
-      {"--speed", "m/s", &cfg.speed, 0, 20, 1},       {"--load", "N", &cfg.load, 0, 1e6, 1},
-      {"--mass", "kg", &cfg.mass, 0, 1e5, 1},         {"--inertia", "kg m2", &cfg.inertia, 0, 1e4, 1},
-      {"--k-susp", "N/m", &cfg.k_susp, 0, 1e9, 0},    {"--c-susp", "N s/m", &cfg.c_susp, 0, 1e8, 0},
-      {"--from", "m", &cfg.x_from, -1000, 1000, 0},   {"--to", "m", &cfg.x_to, -1000, 1000, 0},
-      {"--sync-dt", "s", &cfg.sync_dt, 1e-5, 0.01, 0}, {"--out-dt", "s", &cfg.out_dt, 1e-5, 1, 0},
-      {"--rtol", "", &cfg.rtol, 1e-10, 1e-3, 0},
-  };
-  const size_t nnums = sizeof nums / sizeof nums[0];
-  for (int i = 1; i < argc; i++) {
-    const char *a = argv[i], *v;
-    int r = rig_common_option(&c, argc, argv, &i, 1);
-    if (r < 0) return -r;
-    if (r) continue;
-    if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) return fputs(usage, stdout), RIG_EXIT_OK;
-    if (strcmp(a, "--check-coupling") == 0) { check = 1; continue; }
-    if (strcmp(a, "--spin") == 0 || strcmp(a, "--start") == 0) {
-      if (!(v = rig_option_value(argc, argv, &i))) return RIG_EXIT_USAGE;
-      if (a[3] == 'p') {
-        if (strcmp(v, "free") && strcmp(v, "fixed"))
-          return rig_error(RIG_EXIT_USAGE, "--spin: '%.40s' is not free or fixed", v);
-        cfg.spin_free = strcmp(v, "free") == 0;
-      } else {
-        if (strcmp(v, "static") && strcmp(v, "touch"))
-          return rig_error(RIG_EXIT_USAGE, "--start: '%.40s' is not static or touch", v);
-        start_touch = strcmp(v, "touch") == 0;
-      }
-      continue;
-    }
-    size_t k = 0;
-    while (k < nnums && strcmp(a, nums[k].name)) k++;
-    if (k == nnums)
-      return rig_error(RIG_EXIT_USAGE, "dynamic: unknown option '%.40s' (see skog-rig dynamic --help)",
-                       a);
-    if (!(v = rig_option_value(argc, argv, &i)) || rig_parse_double(a, v, nums[k].slot))
-      return RIG_EXIT_USAGE;
+  dyn_options d = {0};
+  rig_dyn_config *cfgp = &d.cfg;
+  cfgp->speed = 1.0, cfgp->load = 30000, cfgp->mass = -1, cfgp->inertia = 60, cfgp->k_susp = 0;
+  cfgp->c_susp = 20000, cfgp->gravity = 9.81, cfgp->x_from = -1.5, cfgp->x_to = 1.5;
+  cfgp->sync_dt = 1e-3, cfgp->out_dt = 5e-3, cfgp->rtol = 1e-6;
+  d.spin_free = 1;
+  int help = 0;
+  int prc = dyn_parse(argc, argv, &c, &d, &help);
+  if (prc || help) {
+    rig_common_free(&c);
+    return prc;
   }
-  int mass_given = cfg.mass != -1;
-  if (!mass_given) cfg.mass = cfg.load / cfg.gravity; /* a dead-weight rig */
-  for (size_t k = 0; k < nnums; k++) {
-    double x = *nums[k].slot;
-    if (nums[k].lo_open ? x > nums[k].lo && x <= nums[k].hi : x >= nums[k].lo && x <= nums[k].hi)
-      continue;
-    const char *sp = *nums[k].unit ? " " : "";
-    /* a mass derived from --load is --load's fault, not an option never given */
-    if (nums[k].slot == &cfg.mass && !mass_given)
-      return rig_error(RIG_EXIT_USAGE,
-                       "--load: %g N makes a dead-weight mass of %g kg, above %g kg: give --mass", cfg.load,
-                       x, nums[k].hi);
-    return rig_error(RIG_EXIT_USAGE, "%s: %g%s%s is out of range: must be in %c%g, %g]%s%s",
-                     nums[k].name, x, sp, nums[k].unit, nums[k].lo_open ? '(' : '[', nums[k].lo,
-                     nums[k].hi, sp, nums[k].unit);
-  }
-  if (!(cfg.x_to > cfg.x_from)) return rig_error(RIG_EXIT_USAGE, "--from, --to: need FROM < TO");
-  if (!(cfg.out_dt >= cfg.sync_dt))
-    return rig_error(RIG_EXIT_USAGE, "--out-dt: %g s is less than --sync-dt %g s", cfg.out_dt,
-                     cfg.sync_dt);
-  double steps = (cfg.x_to - cfg.x_from) / cfg.speed / cfg.sync_dt;
-  if (steps > 2e7)
-    return rig_error(RIG_EXIT_USAGE, "run too long: %.3g sync steps (at most 2e7)", steps);
+  rig_dyn_config cfg = d.cfg;
+  int start_touch = d.start_touch, check = d.check;
   int rc = rig_common_finish(&c, "skog-rig-dynamic.csv");
   if (rc) return rc;
 
