@@ -362,40 +362,141 @@ std::string beside(const std::string &out, const char *suffix) {
 
 }  // namespace
 
-int main(int argc, char **argv) {
+namespace {
+
+// The command line, one row an option (as machine.c's key table drives its
+// parser): the names it answers to, and the string it fills or the flag it
+// sets; --data takes every table up to the next option.
+struct Options {
   std::vector<std::string> data;
   std::string out, start_path, fit_keys, residuals_path, png_path;
   bool no_png = false, quiet = false;
+};
+
+struct OptionRow {
+  const char *name, *alias;           // alias: nullptr for none
+  std::string Options::*value;        // an option with a value, or
+  bool Options::*flag;                // a flag
+};
+
+const OptionRow option_rows[] = {
+    {"-o", "--output", &Options::out, nullptr},
+    {"--tyre", nullptr, &Options::start_path, nullptr},
+    {"--fit", nullptr, &Options::fit_keys, nullptr},
+    {"--residuals", nullptr, &Options::residuals_path, nullptr},
+    {"--png", nullptr, &Options::png_path, nullptr},
+    {"--no-png", nullptr, nullptr, &Options::no_png},
+    {"--quiet", "-q", nullptr, &Options::quiet},
+};
+
+// -1 when the command line is complete, else the exit code (after the
+// message or the help).
+int parse_options(int argc, char **argv, Options &o) {
   for (int i = 1; i < argc; i++) {
     std::string a = argv[i];
-    auto value = [&](std::string &slot) {
-      if (i + 1 >= argc) return false;
-      slot = argv[++i];
-      return true;
-    };
     if (a == "--help" || a == "-h") return std::fputs(usage, stdout), 0;
     if (a == "--data") {
-      int before = int(data.size());
-      while (i + 1 < argc && argv[i + 1][0] != '-') data.push_back(argv[++i]);
-      if (int(data.size()) == before) return error_exit(2, "--data needs at least one table");
-    } else if (a == "-o" || a == "--output") {
-      if (!value(out)) return error_exit(2, a + " needs a value");
-    } else if (a == "--tyre") {
-      if (!value(start_path)) return error_exit(2, "--tyre needs a value");
-    } else if (a == "--fit") {
-      if (!value(fit_keys)) return error_exit(2, "--fit needs a value");
-    } else if (a == "--residuals") {
-      if (!value(residuals_path)) return error_exit(2, "--residuals needs a value");
-    } else if (a == "--png") {
-      if (!value(png_path)) return error_exit(2, "--png needs a value");
-    } else if (a == "--no-png") {
-      no_png = true;
-    } else if (a == "--quiet" || a == "-q") {
-      quiet = true;
+      size_t before = o.data.size();
+      while (i + 1 < argc && argv[i + 1][0] != '-') o.data.push_back(argv[++i]);
+      if (o.data.size() == before) return error_exit(2, "--data needs at least one table");
+      continue;
+    }
+    const OptionRow *row = nullptr;
+    for (const OptionRow &r : option_rows)
+      if (a == r.name || (r.alias && a == r.alias)) row = &r;
+    if (!row) return error_exit(2, "unknown option '" + a.substr(0, 40) + "' (see --help)");
+    if (row->flag) {
+      o.*(row->flag) = true;
+      continue;
+    }
+    if (i + 1 >= argc) return error_exit(2, a + " needs a value");
+    o.*(row->value) = argv[++i];
+  }
+  return -1;
+}
+
+// Which keys: --fit, or what the tables inform. -1 and chosen, or the
+// exit code after the message.
+int choose_keys(const std::vector<Table> &tables, const std::string &fit_keys,
+                std::vector<const Key *> &chosen) {
+  bool have_force = false, have_envelope = false, have_area = false, have_width = false;
+  for (const Table &t : tables) {
+    if (t.kind == Kind::Force) {
+      have_force = true;
+      have_envelope |= t.ground.kind != RIG_GROUND_FLAT;
     } else {
-      return error_exit(2, "unknown option '" + a.substr(0, 40) + "' (see --help)");
+      have_area = true;
+      have_width |= !t.width.empty();
     }
   }
+  if (!fit_keys.empty()) {
+    size_t pos = 0;
+    while (pos <= fit_keys.size()) {
+      size_t comma = fit_keys.find(',', pos);
+      std::string name = fit_keys.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
+      const Key *k = find_key(name);
+      if (!k) return error_exit(2, "--fit: '" + name.substr(0, 40) + "' is not K1, K2, K_INTERRADIAL, CONTACT_HALF_WIDTH or SUPERELLIPSE_N");
+      if (std::find(chosen.begin(), chosen.end(), k) != chosen.end()) return error_exit(2, std::string("--fit: ") + k->name + " twice");
+      if (k->kind == Kind::Force && !have_force) return error_exit(1, std::string(k->name) + ": no force-deflection table to fit it to");
+      if (k->kind == Kind::Area && !have_area) return error_exit(1, std::string(k->name) + ": no contact-area table to fit it to");
+      chosen.push_back(k);
+      if (comma == std::string::npos) break;
+      pos = comma + 1;
+    }
+  } else {
+    if (have_force) {
+      chosen.push_back(find_key("K1"));
+      chosen.push_back(find_key("K2"));
+      // On flat ground the interradial terms nearly cancel (docs/formats/tyre.md):
+      // an obstacle table is what determines K_INTERRADIAL.
+      if (have_envelope) chosen.push_back(find_key("K_INTERRADIAL"));
+    }
+    if (have_area) {
+      // b and n enter the super-ellipse area only as the product b g(n):
+      // the width column is what separates them.
+      if (have_width) chosen.push_back(find_key("CONTACT_HALF_WIDTH"));
+      chosen.push_back(find_key("SUPERELLIPSE_N"));
+    }
+  }
+
+  return -1;
+}
+
+// The fitted file's leading comment: where it came from and how well it fits.
+std::string tyre_comment(const std::vector<Table> &tables, const std::string &start_path,
+                         const std::vector<Fit> &fits) {
+  std::string comment;
+  char line[512];
+  std::snprintf(line, sizeof line, "Fitted by skog-fit (Skog %s), docs/skog-fit.md, from:\n", skog_version_string());
+  comment += line;
+  for (const Table &t : tables) comment += "  " + t.path + "\n";
+  comment += start_path.empty() ? std::string("starting from the library's default tyre\n")
+                                : "starting from " + start_path + "\n";
+  for (const Fit &fit : fits)
+    for (size_t k = 0; k < fit.keys.size(); k++) {
+      std::snprintf(line, sizeof line, "  %-20s %.10g +- %.3g (standard error)\n", fit.keys[k]->name,
+                    fit.value[k], fit.stderr_[k]);
+      comment += line;
+    }
+  for (const Fit &fit : fits) {
+    std::snprintf(line, sizeof line, "  %s fit: RMS relative residual %.4g over %zd points\n",
+                  fit.kind == Kind::Force ? "spring" : "area", std::sqrt(fit.lm.s2), fit.lm.r.size());
+    comment += line;
+  }
+  comment += "written by skog-fit";
+  return comment;
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+  Options opt;
+  int parsed = parse_options(argc, argv, opt);
+  if (parsed >= 0) return parsed;
+  std::vector<std::string> &data = opt.data;
+  std::string &out = opt.out, &start_path = opt.start_path, &fit_keys = opt.fit_keys;
+  std::string &residuals_path = opt.residuals_path, &png_path = opt.png_path;
+  const bool no_png = opt.no_png, quiet = opt.quiet;
   if (data.empty()) return error_exit(2, "--data TABLE... is required (see --help)");
   if (out.empty()) return error_exit(2, "-o OUT.tir is required (see --help)");
   if (residuals_path.empty()) residuals_path = beside(out, "-fit.csv");
@@ -427,47 +528,9 @@ int main(int argc, char **argv) {
     with_p = &t;
   }
 
-  // Which keys: --fit, or what the tables inform.
-  bool have_force = false, have_envelope = false, have_area = false, have_width = false;
-  for (const Table &t : tables) {
-    if (t.kind == Kind::Force) {
-      have_force = true;
-      have_envelope |= t.ground.kind != RIG_GROUND_FLAT;
-    } else {
-      have_area = true;
-      have_width |= !t.width.empty();
-    }
-  }
   std::vector<const Key *> chosen;
-  if (!fit_keys.empty()) {
-    size_t pos = 0;
-    while (pos <= fit_keys.size()) {
-      size_t comma = fit_keys.find(',', pos);
-      std::string name = fit_keys.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
-      const Key *k = find_key(name);
-      if (!k) return error_exit(2, "--fit: '" + name.substr(0, 40) + "' is not K1, K2, K_INTERRADIAL, CONTACT_HALF_WIDTH or SUPERELLIPSE_N");
-      if (std::find(chosen.begin(), chosen.end(), k) != chosen.end()) return error_exit(2, std::string("--fit: ") + k->name + " twice");
-      if (k->kind == Kind::Force && !have_force) return error_exit(1, std::string(k->name) + ": no force-deflection table to fit it to");
-      if (k->kind == Kind::Area && !have_area) return error_exit(1, std::string(k->name) + ": no contact-area table to fit it to");
-      chosen.push_back(k);
-      if (comma == std::string::npos) break;
-      pos = comma + 1;
-    }
-  } else {
-    if (have_force) {
-      chosen.push_back(find_key("K1"));
-      chosen.push_back(find_key("K2"));
-      // On flat ground the interradial terms nearly cancel (docs/formats/tyre.md):
-      // an obstacle table is what determines K_INTERRADIAL.
-      if (have_envelope) chosen.push_back(find_key("K_INTERRADIAL"));
-    }
-    if (have_area) {
-      // b and n enter the super-ellipse area only as the product b g(n):
-      // the width column is what separates them.
-      if (have_width) chosen.push_back(find_key("CONTACT_HALF_WIDTH"));
-      chosen.push_back(find_key("SUPERELLIPSE_N"));
-    }
-  }
+  int chose = choose_keys(tables, fit_keys, chosen);
+  if (chose >= 0) return chose;
 
   std::vector<Fit> fits;
   for (Kind kind : {Kind::Force, Kind::Area}) {
@@ -539,25 +602,7 @@ int main(int argc, char **argv) {
     outfile_abandon(&res);
     if (pl) rig_plot_abandon(pl);
   };
-  std::string comment;
-  char line[512];
-  std::snprintf(line, sizeof line, "Fitted by skog-fit (Skog %s), docs/skog-fit.md, from:\n", skog_version_string());
-  comment += line;
-  for (const Table &t : tables) comment += "  " + t.path + "\n";
-  comment += start_path.empty() ? std::string("starting from the library's default tyre\n")
-                                : "starting from " + start_path + "\n";
-  for (const Fit &fit : fits)
-    for (size_t k = 0; k < fit.keys.size(); k++) {
-      std::snprintf(line, sizeof line, "  %-20s %.10g +- %.3g (standard error)\n", fit.keys[k]->name,
-                    fit.value[k], fit.stderr_[k]);
-      comment += line;
-    }
-  for (const Fit &fit : fits) {
-    std::snprintf(line, sizeof line, "  %s fit: RMS relative residual %.4g over %zd points\n",
-                  fit.kind == Kind::Force ? "spring" : "area", std::sqrt(fit.lm.s2), fit.lm.r.size());
-    comment += line;
-  }
-  comment += "written by skog-fit";
+  const std::string comment = tyre_comment(tables, start_path, fits);
   outset_hold_signals(); // the library's own temporary is not in the set
   int saved = skog_tyre_params_save(fitted.p, tir_tmp, comment.c_str(), &e);
   outset_release_signals();
