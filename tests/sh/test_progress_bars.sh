@@ -1,5 +1,5 @@
 #!/bin/sh
-# The progress bar of tools/common/tool_progress.c (geo2grid's, now
+# The progress bar of tools/shared/tool_progress.c (geo2grid's, now
 # skog-fit's too). skog-fit:
 # on a terminal (script(1) gives one) a line redrawn in place naming the
 # fit, its rows and the evaluations done against the most there can be,

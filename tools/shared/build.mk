@@ -3,6 +3,7 @@
 #   tool_gnuplot.h  running gnuplot on a script
 #   tool_number.h   numbers from the command line and from files, whatever
 #                   the locale
+#   tool_progress.h a progress bar on a terminal (geo2grid, skog-fit)
 #   tool_util.h     pi and splitmix64 (header-only)
 #   outset.h        a run's outputs published together or not at all
 # It depends on libskog's public headers and on the library's private text
