@@ -20,7 +20,11 @@
  *     must have its whole star, each triangle certified as above, closed
  *     around it or open only along the convex hull;
  *   - a node that no triangle of the run holds is outside the survey only
- *     if it is outside the convex hull.
+ *     if it is outside the convex hull;
+ * except further inside the run than the edge limit, where every kept
+ * triangle of the whole survey is one of the run's (deep()), so that only
+ * the kept triangles there need certifying: a sliver along the hull that
+ * the run has wrong is dropped either way.
  * A tile where any of these fails is done again with its margin 1.5 times
  * (the runs are counted), up to MAX_ATTEMPTS; the last one is taken as it
  * is (counted too: a warning). The long triangles are dropped by the same
@@ -283,12 +287,27 @@ static int run_triangulate(run *r, char *err, size_t errsize) {
   return 0;
 }
 
-/* Vertex v's star is the whole survey's: every triangle around it
+/* (x, y) lies further than the edge limit inside the region: then every
+ * kept triangle of the whole survey that holds it, or has it as a vertex,
+ * has its vertices in the region, so it is one of the run's (its empty
+ * circle is empty of the run's points too). So a kept triangle there that
+ * the run does not have is none of the survey's, and what the run drops
+ * there does not hide a kept one. */
+static int deep(const run *r, double x, double y) {
+  double m = r->w->max_edge;
+  return m > 0 && x - r->lx > m && r->hx - x > m && y - r->ly > m && r->hy - y > m;
+}
+
+/* Vertex v's kept star is the whole survey's. Deep in the region: its
+ * kept triangles certified. Elsewhere: every triangle around it
  * certified, and closed around it, or open only along the hull. */
 static int star_whole(run *r, uint32_t v) {
+  int d = deep(r, r->lm.pts[v].x, r->lm.pts[v].y);
   for (size_t s = r->t.vt_start[v]; s < r->t.vt_start[v + 1]; s++) {
     uint32_t i = r->t.vt_list[s];
+    if (d && !r->keep[i]) continue;
     if (!certify(r, i)) return 0;
+    if (d) continue;
     for (int c = 0; c < 3; c++) {
       if (r->t.tri[i][c] == v || r->t.nbr[i][c] >= 0) continue; /* the edge opposite v, or inside */
       const g2g_point *p = &r->lm.pts[r->t.tri[i][(c + 1) % 3]], *q = &r->lm.pts[r->t.tri[i][(c + 2) % 3]];
@@ -424,7 +443,7 @@ static int tile_run(tiling *w, size_t t, double margin, int last, tile_stats *st
           double x = (double)ii * g->dx, y = (double)j * g->dy;
           if (!holds(&r, i, x, y) || tile_index(w, x, y) != t) continue;
           if (claim[k] >= 0 && (pass == 1 || !tri_before(&r, i, (size_t)claim[k]))) continue;
-          if (!certify(&r, i) && !last) {
+          if (!(pass == 1 && deep(&r, x, y)) && !certify(&r, i) && !last) {
             rc = 1;
             goto done;
           }
@@ -436,7 +455,8 @@ static int tile_run(tiling *w, size_t t, double margin, int last, tile_stats *st
     for (size_t j = 0; j < ch; j++)
       for (size_t i = 0; i < cw; i++) {
         double x = (double)(c[0] + i) * g->dx, y = (double)(c[2] + j) * g->dy;
-        if (claim[j * cw + i] < 0 && tile_index(w, x, y) == t && inside_hull(w, x, y)) {
+        if (claim[j * cw + i] < 0 && tile_index(w, x, y) == t && !deep(&r, x, y) &&
+            inside_hull(w, x, y)) {
           rc = 1;
           goto done;
         }
@@ -464,14 +484,15 @@ static int tile_run(tiling *w, size_t t, double margin, int last, tile_stats *st
         rc = 1;
         goto done;
       }
+      int d = deep(&r, p->x, p->y) && deep(&r, q->x, q->y);
       if (nb >= 0) {
-        if (!certify(&r, (size_t)nb) && !last) {
+        if (!(d && !r.keep[nb]) && !certify(&r, (size_t)nb) && !last) {
           rc = 1;
           goto done;
         }
         boundary = !r.keep[nb];
       } else {
-        if (!last && !on_hull(w, p, q)) {
+        if (!last && !d && !on_hull(w, p, q)) {
           rc = 1;
           goto done;
         }
