@@ -13,7 +13,10 @@
 # geo2grid row is also printed as a ratio to gdal_grid's time and memory.
 # At 10^6 a second survey leaves out the points on the field's edges (the
 # hull then has metres-long slivers: the case that once defeated the
-# tiled triangulation). At 10^7 only the default (cubic) runs.
+# tiled triangulation). At 10^7 only the default (cubic) runs. From
+# 250 000 points geo2grid goes tile by tile (docs/geo2grid.md); the grid,
+# 314 001 nodes of four doubles and an owner, takes 11 MB, the points 32
+# bytes each (320 MB at 10^7).
 set -eu
 build=$1
 g2g=$build/bin/geo2grid
@@ -21,11 +24,12 @@ synth=$build/geo2grid/g2g_synth
 work=$build/bench/geo2grid.work
 mkdir -p "$work"
 
-# Seconds and peak resident kilobytes of a command, through GNU time when
-# there is one.
+# Seconds, peak resident kilobytes (GNU time's maximum resident set size)
+# and processor seconds (user + system) of a command, through GNU time
+# when there is one.
 timed() {
   if [ -x /usr/bin/time ]; then
-    /usr/bin/time -f '%e %M' -o "$work/time" "$@" >/dev/null 2>"$work/stderr" || {
+    /usr/bin/time -f '%e %M %U %S' -o "$work/time" "$@" >/dev/null 2>"$work/stderr" || {
       cat "$work/stderr" >&2
       return 1
     }
@@ -33,17 +37,20 @@ timed() {
     s=$(date +%s.%N)
     "$@" >/dev/null 2>"$work/stderr" || return 1
     e=$(date +%s.%N)
-    echo "$(echo "$e - $s" | bc) 0" >"$work/time"
+    echo "$(echo "$e - $s" | bc) 0 0 0" >"$work/time"
   fi
-  read -r secs kb <"$work/time"
+  read -r secs kb usr sys <"$work/time"
+  cpu=$(echo "$usr + $sys" | bc -l)
 }
 
 row() { # tool n secs kb errors
-  printf '%-22s %8s %8.2f %11.0f %8.0f   %s\n' "$1" "$2" "$3" "$(echo "$2 / $3" | bc -l)" \
+  printf '%-22s %8s %8.2f %8.2f %11.0f %8.0f   %s\n' "$1" "$2" "$3" "$cpu" "$(echo "$2 / $3" | bc -l)" \
     "$(echo "$4 / 1024" | bc -l)" "$5"
 }
 
-printf '%-22s %8s %8s %11s %8s   %s\n' tool points seconds points/s "peak MB" \
+# The machine may be shared: its load beside the figures.
+echo "load average at the start: $(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null) ($(nproc 2>/dev/null) processors)"
+printf '%-22s %8s %8s %8s %11s %8s   %s\n' tool points seconds "cpu s" points/s "peak MB" \
   "height error against the analytic surface (2 cm grid, 1251 x 251 nodes)"
 ratio() { # geo2grid's seconds and kilobytes against gdal_grid's
   printf '%-22s %8s   %.3f x the time, %.3f x the peak memory of gdal_grid -a linear\n' "  (ratio)" "$1" \
@@ -87,5 +94,6 @@ EOF
     row "geo2grid, no edge pts" "$m" "$secs" "$kb" "$("$synth" error "$work/q$n.grid")"
   fi
   rm -f "$work/p$n.xyz" "$work/q$n.xyz" "$work"/*.grid
+  echo "load average after $n: $(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null)"
 done
 rm -f "$work"/*.xyz "$work"/*.csv
