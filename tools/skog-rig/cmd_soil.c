@@ -100,6 +100,49 @@ static void write_head(FILE *f, const char *cmd, const rig_common *c, const char
   fputc('\n', f);
 }
 
+/* A list option's values, each in [lo, hi] (lo excluded when lo_open). */
+static int checked_list(const char *opt, const char *s, double lo, double hi, int lo_open,
+                        const char *unit, double **vals, size_t *n) {
+  int rc = rig_parse_list(opt, s, vals, n);
+  if (rc) return rc;
+  for (size_t k = 0; k < *n; k++) {
+    double x = (*vals)[k];
+    if (lo_open ? x > lo && x <= hi : x >= lo && x <= hi) continue;
+    free(*vals);
+    *vals = NULL, *n = 0;
+    return rig_error(RIG_EXIT_USAGE, "%s: %g%s is out of range: must be in %c%g, %g]%s", opt, x, unit,
+                     lo_open ? '(' : '[', lo, hi, unit);
+  }
+  return 0;
+}
+
+/* The bin of a run, the tyre made from the command's parameters, and the
+ * tyre's radius and contact width (2 CONTACT_HALF_WIDTH). */
+typedef struct {
+  rig_soil bin;
+  skog_tyre *tyre;
+  double r0, width;
+} soil_rig;
+
+static int soil_rig_open(soil_rig *r, const rig_common *c, const char *soil, double length) {
+  skog_error err = {0, ""};
+  double half = 0;
+  memset(r, 0, sizeof *r);
+  skog_tyre_params_get(c->tyre, "UNLOADED_RADIUS", &r->r0);
+  skog_tyre_params_get(c->tyre, "CONTACT_HALF_WIDTH", &half);
+  r->width = 2 * half;
+  if (rig_soil_open(&r->bin, soil, length, &err) != SKOG_OK ||
+      skog_tyre_create(c->tyre, &r->tyre, &err) != SKOG_OK)
+    return rig_error(RIG_EXIT_FAIL, "%s", err.message);
+  return 0;
+}
+
+static void soil_rig_close(soil_rig *r) {
+  skog_tyre_free(r->tyre);
+  rig_soil_close(&r->bin);
+  r->tyre = NULL;
+}
+
 typedef struct {
   double load, z, fz, sinkage, rut, deflection, area_se, area_el, rigid, bekker;
   int elements, on_soil;
@@ -132,44 +175,33 @@ int rig_cmd_static_soil(int argc, char **argv) {
   if (rc) return rc < 0 ? RIG_EXIT_OK : rc;
   double *vals = NULL;
   size_t n = 0;
-  if ((rc = rig_parse_list("--loads", loads ? loads : "5000:60000:5000", &vals, &n)) != 0) return rc;
-  for (size_t k = 0; k < n; k++)
-    if (!(vals[k] > 0 && vals[k] <= 1e6)) {
-      free(vals);
-      return rig_error(RIG_EXIT_USAGE, "--loads: %g N is out of range: must be in (0, 1e6] N", vals[k]);
-    }
+  if ((rc = checked_list("--loads", loads ? loads : "5000:60000:5000", 0, 1e6, 1, " N", &vals, &n)) != 0)
+    return rc;
   if ((rc = rig_common_finish(&c, "skog-rig-static.csv")) != 0) return free(vals), rc;
 
   skog_error err = {0, ""};
-  rig_soil bin = {0};
-  skog_tyre *tyre = NULL;
+  soil_rig sr = {0};
   soil_row *rows = calloc(n, sizeof *rows);
   rig_outputs out;
   int have_out = 0;
-  double r0 = 0, half = 0;
   rc = RIG_EXIT_FAIL;
   if (!rows) { rig_error(RIG_EXIT_FAIL, "out of memory"); goto done; }
-  skog_tyre_params_get(c.tyre, "UNLOADED_RADIUS", &r0);
-  skog_tyre_params_get(c.tyre, "CONTACT_HALF_WIDTH", &half);
-  if (rig_soil_open(&bin, soil, 1, &err) != SKOG_OK || skog_tyre_create(c.tyre, &tyre, &err) != SKOG_OK) {
-    rig_error(RIG_EXIT_FAIL, "%s", err.message);
-    goto done;
-  }
+  if (soil_rig_open(&sr, &c, soil, 1)) goto done;
   for (size_t k = 0; k < n; k++) {
     soil_row *r = &rows[k];
     skog_tyre_output o;
     skog_soil_tyre_info info;
     r->load = vals[k];
-    if (rig_soil_press_to(&bin, tyre, r0, r->load, &r->z, &o, &info, &err) != SKOG_OK) {
+    if (rig_soil_press_to(&sr.bin, sr.tyre, sr.r0, r->load, &r->z, &o, &info, &err) != SKOG_OK) {
       rig_error(RIG_EXIT_FAIL, "load %g N: %s", r->load, err.message);
       goto done;
     }
     r->fz = o.force[2], r->sinkage = info.sinkage, r->deflection = o.deflection;
     r->elements = o.elements_in_contact, r->on_soil = info.elements_on_soil;
     r->area_se = o.area_superellipse, r->area_el = o.area_elements;
-    skog_soil_sinkage(bin.soil, 0, RIG_SOIL_WHEEL_Y, &r->rut, NULL);
-    r->rigid = rig_soil_rigid_sinkage(&bin, r0, 2 * half, r->load);
-    r->bekker = rig_soil_bekker_z0(&bin, r0, 2 * half, r->load);
+    skog_soil_sinkage(sr.bin.soil, 0, RIG_SOIL_WHEEL_Y, &r->rut, NULL);
+    r->rigid = rig_soil_rigid_sinkage(&sr.bin, sr.r0, sr.width, r->load);
+    r->bekker = rig_soil_bekker_z0(&sr.bin, sr.r0, sr.width, r->load);
   }
 
   if (rig_outputs_open(&out, &c)) goto done;
@@ -199,8 +231,7 @@ int rig_cmd_static_soil(int argc, char **argv) {
   rc = RIG_EXIT_OK;
 done:
   if (have_out) rig_outputs_abandon(&out);
-  skog_tyre_free(tyre);
-  rig_soil_close(&bin);
+  soil_rig_close(&sr);
   free(rows);
   free(vals);
   rig_common_free(&c);
@@ -242,32 +273,22 @@ int rig_cmd_dynamic_soil(int argc, char **argv) {
                      length / (speed * dt));
   double *vals = NULL;
   size_t n = 0;
-  if ((rc = rig_parse_list("--slips", slips ? slips : "0,0.05,0.1,0.2,0.3,0.5,0.7,0.9", &vals, &n)) != 0)
+  if ((rc = checked_list("--slips", slips ? slips : "0,0.05,0.1,0.2,0.3,0.5,0.7,0.9", 0, 0.95, 0, "",
+                         &vals, &n)) != 0)
     return rc;
-  for (size_t k = 0; k < n; k++)
-    if (!(vals[k] >= 0 && vals[k] <= 0.95)) {
-      free(vals);
-      return rig_error(RIG_EXIT_USAGE, "--slips: %g is out of range: must be in [0, 0.95]", vals[k]);
-    }
   if ((rc = rig_common_finish(&c, "skog-rig-dynamic.csv")) != 0) return free(vals), rc;
 
   skog_error err = {0, ""};
-  rig_soil bin = {0};
-  skog_tyre *tyre = NULL;
+  soil_rig sr = {0};
   rig_soil_roll *rows = calloc(n, sizeof *rows);
   rig_outputs out;
   int have_out = 0;
-  double r0 = 0, half = 0;
   rc = RIG_EXIT_FAIL;
   if (!rows) { rig_error(RIG_EXIT_FAIL, "out of memory"); goto done; }
-  skog_tyre_params_get(c.tyre, "UNLOADED_RADIUS", &r0);
-  skog_tyre_params_get(c.tyre, "CONTACT_HALF_WIDTH", &half);
-  if (rig_soil_open(&bin, soil, length, &err) != SKOG_OK || skog_tyre_create(c.tyre, &tyre, &err) != SKOG_OK) {
-    rig_error(RIG_EXIT_FAIL, "%s", err.message);
-    goto done;
-  }
+  if (soil_rig_open(&sr, &c, soil, length)) goto done;
   for (size_t k = 0; k < n; k++)
-    if (rig_soil_roll_run(&bin, tyre, r0, load, speed, vals[k], length, dt, &rows[k], &err) != SKOG_OK) {
+    if (rig_soil_roll_run(&sr.bin, sr.tyre, sr.r0, load, speed, vals[k], length, dt, &rows[k], &err) !=
+        SKOG_OK) {
       rig_error(RIG_EXIT_FAIL, "slip %g: %s", vals[k], err.message);
       goto done;
     }
@@ -276,11 +297,11 @@ int rig_cmd_dynamic_soil(int argc, char **argv) {
   skog_tyre_output o;
   skog_soil_tyre_info info;
   double z;
-  if (rig_soil_press_to(&bin, tyre, r0, load, &z, &o, &info, &err) != SKOG_OK) {
+  if (rig_soil_press_to(&sr.bin, sr.tyre, sr.r0, load, &z, &o, &info, &err) != SKOG_OK) {
     rig_error(RIG_EXIT_FAIL, "%s", err.message);
     goto done;
   }
-  const double limit = bin.cohesion * o.area_elements + load * bin.tan_phi;
+  const double limit = sr.bin.cohesion * o.area_elements + load * sr.bin.tan_phi;
 
   if (rig_outputs_open(&out, &c)) goto done;
   have_out = 1;
@@ -309,8 +330,7 @@ int rig_cmd_dynamic_soil(int argc, char **argv) {
   rc = RIG_EXIT_OK;
 done:
   if (have_out) rig_outputs_abandon(&out);
-  skog_tyre_free(tyre);
-  rig_soil_close(&bin);
+  soil_rig_close(&sr);
   free(rows);
   free(vals);
   rig_common_free(&c);
