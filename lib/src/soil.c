@@ -46,6 +46,10 @@ void skog_soil_reset(skog_soil *s) {
   s->rut_max = 0;
 }
 
+void sk_soil_set_reference(skog_soil *s, int on) {
+  if (s) s->reference = on != 0;
+}
+
 void skog_soil_free(skog_soil *s) {
   if (!s) return;
   skog_soil_reset(s);

@@ -9,11 +9,13 @@
 #include "soil_internal.h"
 
 /* Node (i, j)'s plastic and total sinkage: total is the deepest of the
- * tyres' last steps over it, never less than plastic. */
-static void node_sinkage(const skog_soil *s, size_t i, size_t j, double *plastic, double *total) {
+ * tyres' last steps over it, never less than plastic. The total scans
+ * every tyre's loaded nodes: only when asked (want_total). */
+static void node_sinkage(const skog_soil *s, size_t i, size_t j, int want_total, double *plastic,
+                         double *total) {
   const sk_soil_node *nd = sk_soil_tiles_find(&s->tiles, i, j);
   double zp = nd ? nd->z_p : 0, zt = zp;
-  if (nd && nd->z_max > zp)
+  if (want_total && nd && nd->z_max > zp)
     for (size_t r = 0; r < s->nrec; r++)
       for (size_t k = 0; k < s->rec[r].nload; k++) {
         const sk_soil_load *l = &s->rec[r].load[k];
@@ -39,7 +41,7 @@ int skog_soil_sinkage(const skog_soil *s, double x, double y, double *plastic, d
     if (ii >= s->nx || jj >= s->ny) continue;
     double w = ((c & 1) ? fu : 1 - fu) * ((c >> 1) ? fv : 1 - fv), np, nt;
     if (w == 0) continue;
-    node_sinkage(s, ii, jj, &np, &nt);
+    node_sinkage(s, ii, jj, total != NULL, &np, &nt);
     p += w * np, t += w * nt;
   }
   if (plastic) *plastic = p;

@@ -34,10 +34,24 @@ typedef struct {
   size_t touched;      /* nodes whose z_max has become > 0 */
 } sk_soil_tiles;
 
+/* The last tile looked up, so that the nodes of one contact patch (which
+ * lie in a tile or two) skip the hash: valid while no tile is freed (one
+ * press or one law pass; tiles never move when the table grows). */
+typedef struct {
+  size_t ti, tj;
+  sk_soil_tile *tile; /* NULL with valid: that tile does not exist (finds only) */
+  int valid;
+} sk_soil_cursor;
+#define SK_SOIL_CURSOR_INIT {0, 0, NULL, 0}
+
 /* The node (i, j), or NULL if never touched. */
 const sk_soil_node *sk_soil_tiles_find(const sk_soil_tiles *s, size_t i, size_t j);
 /* The node (i, j), its tile allocated on first touch; NULL when out of memory. */
 sk_soil_node *sk_soil_tiles_get(sk_soil_tiles *s, size_t i, size_t j);
+/* The same through a cursor (c NULL: the hash every time, the reference). */
+const sk_soil_node *sk_soil_tiles_find_at(const sk_soil_tiles *s, sk_soil_cursor *c, size_t i,
+                                          size_t j);
+sk_soil_node *sk_soil_tiles_get_at(sk_soil_tiles *s, sk_soil_cursor *c, size_t i, size_t j);
 void sk_soil_tiles_clear(sk_soil_tiles *s);
 size_t sk_soil_tiles_bytes(const sk_soil_tiles *s);
 /* Calls fn on every touched tile (in no particular order). */
@@ -68,7 +82,13 @@ struct skog_soil {
   size_t nrec, rec_cap;
   double work; /* J: all tyres */
   double rut_max;
+  /* 1: the reference path (a hash lookup for every node, each power
+   * computed on its own), which the fast one is tested against
+   * (tests/unit/test_soil_fast.c); set by sk_soil_set_reference */
+  int reference;
 };
+
+void sk_soil_set_reference(skog_soil *s, int on);
 
 /* --- soil_node.c ------------------------------------------------------------ */
 
@@ -85,6 +105,9 @@ int sk_soil_nearest_node(const skog_soil *s, double x, double y, size_t *i, size
  * spring back whole). 0 off the grid (rigid ground there). */
 int sk_soil_law_at(const skog_soil *s, double x, double y, double K, double *z_max,
                    double *p_max, double *z_p, double *k_u);
+/* The same through a cursor (NULL: none), for the candidates of one step. */
+int sk_soil_law_at_cursor(const skog_soil *s, sk_soil_cursor *c, double x, double y, double K,
+                          double *z_max, double *p_max, double *z_p, double *k_u);
 
 /* One loaded element of a disc, for sk_soil_press_disc: its ground point
  * and its total sinkage Z there. */

@@ -36,6 +36,11 @@ static double plastic(const skog_soil *s, double K, double z_max, double *p_max)
 
 int sk_soil_law_at(const skog_soil *s, double x, double y, double K, double *z_max,
                    double *p_max, double *z_p, double *k_u) {
+  return sk_soil_law_at_cursor(s, NULL, x, y, K, z_max, p_max, z_p, k_u);
+}
+
+int sk_soil_law_at_cursor(const skog_soil *s, sk_soil_cursor *cur, double x, double y, double K,
+                          double *z_max, double *p_max, double *z_p, double *k_u) {
   *z_max = *p_max = *z_p = 0;
   *k_u = s->p.k_unload;
   double u = (x - s->x0) / s->dx, v = (y - s->y0) / s->dy;
@@ -45,7 +50,7 @@ int sk_soil_law_at(const skog_soil *s, double x, double y, double K, double *z_m
     double iu = fu + (c & 1), iv = fv + (c >> 1);
     double w = ((c & 1) ? u - fu : 1 - (u - fu)) * ((c >> 1) ? v - fv : 1 - (v - fv));
     if (w == 0 || iu < 0 || iv < 0 || iu > (double)s->nx - 1 || iv > (double)s->ny - 1) continue;
-    const sk_soil_node *nd = sk_soil_tiles_find(&s->tiles, (size_t)iu, (size_t)iv);
+    const sk_soil_node *nd = sk_soil_tiles_find_at(&s->tiles, cur, (size_t)iu, (size_t)iv);
     if (nd) zm += w * nd->z_max;
   }
   if (zm < SK_SOIL_TOE) {
@@ -67,19 +72,28 @@ int sk_soil_law_at(const skog_soil *s, double x, double y, double K, double *z_m
   return 1;
 }
 
-/* Node (i, j) loaded to total sinkage Z. */
-static int press_node(skog_soil *s, sk_soil_record *rec, double K, size_t i, size_t j, double Z,
-                      double *work) {
-  sk_soil_node *nd = sk_soil_tiles_get(&s->tiles, i, j);
+/* Node (i, j) loaded to total sinkage Z (cur NULL: the reference path). */
+static int press_node(skog_soil *s, sk_soil_cursor *cur, sk_soil_record *rec, double K, size_t i,
+                      size_t j, double Z, double *work) {
+  sk_soil_node *nd = sk_soil_tiles_get_at(&s->tiles, cur, i, j);
   if (!nd) return SKOG_ENOMEM;
   if (Z > nd->z_max) {
-    const double np1 = s->p.n + 1;
+    const double np1 = s->p.n + 1, z0 = nd->z_max;
     /* the virgin curve's work on the node's cell, from the old largest
-     * sinkage to the new one: Bekker's compaction work */
-    *work += s->dx * s->dy * K * (pow(Z, np1) - pow(nd->z_max, np1)) / np1;
-    if (nd->z_max == 0) s->tiles.touched++;
+     * sinkage to the new one: Bekker's compaction work. The fast path
+     * takes Z^(n+1) as Z Z^n from the Z^n the plastic sinkage needs
+     * anyway, and no power of a fresh node's 0: the same to rounding. */
+    if (cur) {
+      const double zn = pow(Z, s->p.n), old = z0 > 0 ? pow(z0, np1) : 0;
+      *work += s->dx * s->dy * K * (Z * zn - old) / np1;
+      const double zp = Z - K * zn / s->p.k_unload;
+      nd->z_p = zp > 0 ? zp : 0;
+    } else {
+      *work += s->dx * s->dy * K * (pow(Z, np1) - pow(z0, np1)) / np1;
+      nd->z_p = plastic(s, K, Z, NULL);
+    }
+    if (z0 == 0) s->tiles.touched++;
     nd->z_max = Z;
-    nd->z_p = plastic(s, K, Z, NULL);
     if (nd->z_p > s->rut_max) s->rut_max = nd->z_p;
   }
   if (rec) {
@@ -101,11 +115,17 @@ static int by_along(const void *a, const void *b) {
 
 /* The disc's sinkage at distance a along the heading: linear between
  * neighbouring elements (no farther apart than gap), the end element's
- * within hs of it, -1 elsewhere. */
-static double profile_at(const sk_soil_point *p, int m, double a, double hs, double gap) {
+ * within hs of it, -1 elsewhere. hint (NULL: none, the reference) is
+ * where the last call's search ended: the nodes of a row come in order
+ * along the heading, so the search goes on from there when a lies beyond
+ * that element (the elements before it cannot hold a then). */
+static double profile_at(const sk_soil_point *p, int m, double a, double hs, double gap,
+                         int *hint) {
   if (a < p[0].along - hs || a > p[m - 1].along + hs) return -1;
   if (a <= p[0].along) return p[0].z;
-  for (int k = 0; k + 1 < m; k++) {
+  int k0 = hint && *hint < m - 1 && a > p[*hint].along ? *hint : 0;
+  for (int k = k0; k + 1 < m; k++) {
+    if (hint) *hint = k;
     if (a > p[k + 1].along) continue;
     double span = p[k + 1].along - p[k].along;
     if (span <= gap) return span > 0 ? p[k].z + (p[k + 1].z - p[k].z) * (a - p[k].along) / span : p[k].z;
@@ -147,20 +167,22 @@ int sk_soil_press_disc(skog_soil *s, sk_soil_record *rec, double K, sk_soil_poin
   double v1 = fmin((double)s->ny - 1, floor((cy + ymax - s->y0) / s->dy));
   const double gap = 6.0 * hs; /* three elements' arcs: not one contact patch */
   int inside = 0;
+  sk_soil_cursor cursor = SK_SOIL_CURSOR_INIT, *cur = s->reference ? NULL : &cursor;
+  int hint = 0;
   for (double v = v0; v <= v1; v++)
     for (double u = u0; u <= u1; u++) {
       double px = s->x0 + u * s->dx - cx, py = s->y0 + v * s->dy - cy;
       double along = px * h[0] + py * h[1], across = -px * h[1] + py * h[0];
       if (fabs(across) > hl) continue;
-      double Z = profile_at(pts, m, along, hs, gap);
+      double Z = profile_at(pts, m, along, hs, gap, cur ? &hint : NULL);
       if (!(Z > 0)) continue;
-      int rc = press_node(s, rec, K, (size_t)u, (size_t)v, Z, work);
+      int rc = press_node(s, cur, rec, K, (size_t)u, (size_t)v, Z, work);
       if (rc) return rc;
       inside = 1;
     }
   /* a grid coarser than the disc: its deepest element's nearest node */
   size_t i, j;
   if (!inside && sk_soil_nearest_node(s, dx_deep, dy_deep, &i, &j))
-    return press_node(s, rec, K, i, j, z_deep, work);
+    return press_node(s, cur, rec, K, i, j, z_deep, work);
   return SKOG_OK;
 }

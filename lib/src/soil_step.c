@@ -39,12 +39,13 @@ static int laws(void *user, skog_tyre *t, const sk_wheel_frame *f) {
   const skog_soil *s = x->soil;
   x->K = sk_soil_modulus(s, bekker_width(t, f));
   const double tan_phi = tan(s->p.friction_angle);
+  sk_soil_cursor cursor = SK_SOIL_CURSOR_INIT, *cur = s->reference ? NULL : &cursor;
   for (int k = 0; k < t->ncontact; k++) {
     sk_contact *c = &t->contact[k];
     sk_soil_law *l = &c->law;
     c->soil = 0;
     if (c->obstacle ||
-        !sk_soil_law_at(s, c->q[0], c->q[1], x->K, &l->z_max, &l->p_max, &l->z_p, &l->k_u))
+        !sk_soil_law_at_cursor(s, cur, c->q[0], c->q[1], x->K, &l->z_max, &l->p_max, &l->z_p, &l->k_u))
       continue;
     l->K = x->K;
     l->n = s->p.n;

@@ -27,6 +27,17 @@ const sk_soil_node *sk_soil_tiles_find(const sk_soil_tiles *s, size_t i, size_t 
   return t ? &t->node[(j % SK_SOIL_TILE) * SK_SOIL_TILE + i % SK_SOIL_TILE] : NULL;
 }
 
+const sk_soil_node *sk_soil_tiles_find_at(const sk_soil_tiles *s, sk_soil_cursor *c, size_t i,
+                                          size_t j) {
+  if (!c) return sk_soil_tiles_find(s, i, j);
+  size_t ti = i / SK_SOIL_TILE, tj = j / SK_SOIL_TILE;
+  if (!c->valid || c->ti != ti || c->tj != tj) {
+    c->tile = find_tile(s, ti, tj);
+    c->ti = ti, c->tj = tj, c->valid = 1;
+  }
+  return c->tile ? &c->tile->node[(j % SK_SOIL_TILE) * SK_SOIL_TILE + i % SK_SOIL_TILE] : NULL;
+}
+
 static int grow(sk_soil_tiles *s) {
   size_t cap = s->cap ? 2 * s->cap : 64;
   sk_soil_tile **slot = calloc(cap, sizeof *slot);
@@ -44,20 +55,35 @@ static int grow(sk_soil_tiles *s) {
   return 1;
 }
 
-sk_soil_node *sk_soil_tiles_get(sk_soil_tiles *s, size_t i, size_t j) {
-  size_t ti = i / SK_SOIL_TILE, tj = j / SK_SOIL_TILE;
+/* The tile (ti, tj), allocated on first touch; NULL when out of memory. */
+static sk_soil_tile *get_tile(sk_soil_tiles *s, size_t ti, size_t tj) {
   sk_soil_tile *t = find_tile(s, ti, tj);
-  if (!t) {
-    if (2 * (s->count + 1) > s->cap && !grow(s)) return NULL;
-    t = calloc(1, sizeof *t);
+  if (t) return t;
+  if (2 * (s->count + 1) > s->cap && !grow(s)) return NULL;
+  t = calloc(1, sizeof *t);
+  if (!t) return NULL;
+  t->ti = ti, t->tj = tj;
+  size_t k = slot_of(ti, tj, s->cap);
+  while (s->slot[k]) k = (k + 1) & (s->cap - 1);
+  s->slot[k] = t;
+  s->count++;
+  return t;
+}
+
+sk_soil_node *sk_soil_tiles_get(sk_soil_tiles *s, size_t i, size_t j) {
+  sk_soil_tile *t = get_tile(s, i / SK_SOIL_TILE, j / SK_SOIL_TILE);
+  return t ? &t->node[(j % SK_SOIL_TILE) * SK_SOIL_TILE + i % SK_SOIL_TILE] : NULL;
+}
+
+sk_soil_node *sk_soil_tiles_get_at(sk_soil_tiles *s, sk_soil_cursor *c, size_t i, size_t j) {
+  if (!c) return sk_soil_tiles_get(s, i, j);
+  size_t ti = i / SK_SOIL_TILE, tj = j / SK_SOIL_TILE;
+  if (!c->valid || !c->tile || c->ti != ti || c->tj != tj) {
+    sk_soil_tile *t = get_tile(s, ti, tj);
     if (!t) return NULL;
-    t->ti = ti, t->tj = tj;
-    size_t k = slot_of(ti, tj, s->cap);
-    while (s->slot[k]) k = (k + 1) & (s->cap - 1);
-    s->slot[k] = t;
-    s->count++;
+    c->tile = t, c->ti = ti, c->tj = tj, c->valid = 1;
   }
-  return &t->node[(j % SK_SOIL_TILE) * SK_SOIL_TILE + i % SK_SOIL_TILE];
+  return &c->tile->node[(j % SK_SOIL_TILE) * SK_SOIL_TILE + i % SK_SOIL_TILE];
 }
 
 void sk_soil_tiles_clear(sk_soil_tiles *s) {

@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "sim.h"
+#include "soil_internal.h" /* the reference switch of the soil */
 
 #ifndef FORWARDER_TOP
 #define FORWARDER_TOP "."
@@ -44,6 +45,9 @@ typedef struct {
 /* The laden runs of issue 12: hard ground and soft ground in one call. */
 static double bench_payload = 0;
 static const char *bench_soil = NULL;
+/* 1: the soil's reference path (soil_internal.h), to measure the fast
+ * one against it in the same call */
+static int bench_soil_reference = 0;
 
 static int run(const char *track, int contact, int solver, int threads, double seconds, int repeats,
                figures *best) {
@@ -67,6 +71,9 @@ static int run(const char *track, int contact, int solver, int threads, double s
       fprintf(stderr, "bench_forwarder: %s\n", err.message);
       return -1;
     }
+    /* the soil is skog-sim's, stepped by the plug-in: the switch is a
+     * field of it (the paths give bit-identical soils, test_soil_fast.c) */
+    if (sim_soil(s)) ((skog_soil *)sim_soil(s))->reference = bench_soil_reference;
     long n = (long)(seconds / c.dt + 0.5);
     double t0 = now();
     for (long i = 0; i < n; i++)
@@ -138,10 +145,17 @@ int main(void) {
     if (!(rc = run(track, SIM_CONTACT_SKOG, SIM_SOLVER_STEP, 1, 3.0, 2, &hard)))
       show("laden (12 t), hard ground", &hard);
     bench_soil = FORWARDER_TOP "/soils/forest_till_assumed.soil";
+    figures ref;
+    bench_soil_reference = 1;
+    if (!rc && !(rc = run(track, SIM_CONTACT_SKOG, SIM_SOLVER_STEP, 1, 3.0, 2, &ref)))
+      show("laden, forest soil, reference path", &ref);
+    bench_soil_reference = 0;
     if (!rc && !(rc = run(track, SIM_CONTACT_SKOG, SIM_SOLVER_STEP, 1, 3.0, 2, &soft))) {
       show("laden (12 t), forest soil", &soft);
-      printf("  soft ground / hard ground: %.2fx the wall time per step (tyres %.2fx)\n",
-             soft.us_total / hard.us_total, soft.us_tyre / hard.us_tyre);
+      printf("  soft ground / hard ground: %.2fx the wall time per step (tyres %.2fx); the soil's "
+             "reference path %.2fx (tyres %.2fx)\n",
+             soft.us_total / hard.us_total, soft.us_tyre / hard.us_tyre, ref.us_total / hard.us_total,
+             ref.us_tyre / hard.us_tyre);
       /* the soil's state against what one record per grid node would take */
       skog_terrain *t = NULL;
       skog_grid_desc g = SKOG_GRID_DESC_INIT;

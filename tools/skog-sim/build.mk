@@ -99,7 +99,7 @@ $(BUILD)/bench/bench_forwarder: tests/bench/bench_forwarder.c $(SKOG_SIM_CORE_OB
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) $(SKOG_SIM_CFLAGS) $(CFLAGS_ALL) \
 	  -DFORWARDER_PLUGIN='"$(abspath $(SKOG_SIM_PLUGIN))"' -DFORWARDER_TOP='"$(abspath .)"' \
-	  -DFORWARDER_BENCH_TRACK='"$(abspath $(BUILD))/tracks/track5.grid"' \
+	  -DFORWARDER_BENCH_TRACK='"$(abspath $(BUILD))/tracks/track5.grid"' -Ilib/src \
 	  -DFORWARDER_SKOG_TRACK='"$(abspath $(SKOG_SIM_TRACK_TOOL))"' \
 	  $< $(SKOG_SIM_CORE_OBJ) -o $@ $(LDFLAGS_ALL) $(SKOG_SIM_LIBS) -Wl,-rpath,'$(abspath $(BUILD))/lib'
 
