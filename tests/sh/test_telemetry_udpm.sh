@@ -20,13 +20,22 @@ command -v lcm-logger > /dev/null || fail "lcm-logger is not installed (make dep
 unshare -n true 2> /dev/null || fail "cannot make a private network namespace (unshare -n): needs root or user namespaces"
 
 url='udpm://239.255.76.67:7667?ttl=0'
+# lcm-logger runs under real-time scheduling where this user may ask for it
+# (root, or CAP_SYS_NICE). On a loaded machine the kernel keeps every
+# datagram (no receive-buffer errors in /proc/net/snmp), but the logger
+# drops messages once more than LCM's default 30 wait for its one
+# subscription: the demo, paced at real time, sends a stalled stretch in a
+# burst, and a logger at normal priority that is not running then loses
+# part of it (1 run in 3 at load 10; 8 of 8 kept with this).
+rt=
+chrt -f 10 true 2> /dev/null && rt='chrt -f 10'
 "$demo" --lcm "$tmp/direct.lcm" --time 1 --quiet
 
 cat > "$tmp/inner.sh" <<INNER
 set -eu
 ip link set lo up
 ip route add 224.0.0.0/4 dev lo
-lcm-logger -q -f --flush-interval=50 "$tmp/live.lcm" &
+$rt lcm-logger -q -f --flush-interval=50 "$tmp/live.lcm" &
 logger=\$!
 # Ready when a probe it was sent shows up in its log.
 n=0
