@@ -59,6 +59,8 @@ int skog_tyre_create(const skog_tyre_params *params, skog_tyre **out, skog_error
   t->disc = calloc(ndz, sizeof *t->disc);
   t->state_s = calloc(ndz, sizeof *t->state_s);
   t->state_q = calloc(ndz, sizeof *t->state_q);
+  t->state_lead = calloc(ndz, sizeof *t->state_lead);
+  t->state_back = calloc(ndz, sizeof *t->state_back);
   t->defl = calloc(all, sizeof *t->defl);
   t->contact_of = malloc(all * sizeof *t->contact_of);
   t->contact = malloc(all * sizeof *t->contact);
@@ -70,7 +72,8 @@ int skog_tyre_create(const skog_tyre_params *params, skog_tyre **out, skog_error
   t->ring_work = malloc(12 * ne * sizeof *t->ring_work);
   t->ring_window_pinned = malloc(ne * sizeof *t->ring_window_pinned);
   t->ring_soil = malloc(2 * ne * sizeof *t->ring_soil);
-  if (!t->cphi || !t->sphi || !t->disc || !t->state_s || !t->state_q || !t->defl ||
+  if (!t->cphi || !t->sphi || !t->disc || !t->state_s || !t->state_q || !t->state_lead ||
+      !t->state_back || !t->defl ||
       !t->contact_of || !t->contact || !t->dres || !t->gap || !t->ring_d || !t->ring_p ||
       !t->pinned || !t->ring_work || !t->ring_window_pinned || !t->ring_soil) {
     skog_tyre_free(t);
@@ -115,6 +118,8 @@ void skog_tyre_reset(skog_tyre *t) {
   size_t nd = (size_t)t->nd, all = nd * (size_t)t->ne;
   memset(t->state_s, 0, nd * sizeof *t->state_s);
   memset(t->state_q, 0, nd * sizeof *t->state_q);
+  memset(t->state_lead, 0, nd * sizeof *t->state_lead);
+  memset(t->state_back, 0, nd * sizeof *t->state_back);
   memset(t->defl, 0, all * sizeof *t->defl);
   for (size_t k = 0; k < all; k++) t->contact_of[k] = -1;
   memset(t->dres, 0, nd * sizeof *t->dres);
@@ -133,6 +138,8 @@ void skog_tyre_free(skog_tyre *t) {
   free(t->disc);
   free(t->state_s);
   free(t->state_q);
+  free(t->state_lead);
+  free(t->state_back);
   free(t->defl);
   free(t->contact_of);
   free(t->contact);
@@ -281,8 +288,11 @@ static int step(skog_tyre *t, const skog_terrain *terrain, const sk_tyre_hook *h
 
   /* The states change only if the whole step succeeds. */
   double saved_s[SK_DISCS_MAX], saved_q[SK_DISCS_MAX];
+  double saved_lead[SK_DISCS_MAX], saved_back[SK_DISCS_MAX];
   memcpy(saved_s, t->state_s, (size_t)t->nd * sizeof *saved_s);
   memcpy(saved_q, t->state_q, (size_t)t->nd * sizeof *saved_q);
+  memcpy(saved_lead, t->state_lead, (size_t)t->nd * sizeof *saved_lead);
+  memcpy(saved_back, t->state_back, (size_t)t->nd * sizeof *saved_back);
 
   int flags = 0;
   /* Bottomed: a failed step like any other, so that nothing of the last
@@ -307,6 +317,8 @@ static int step(skog_tyre *t, const skog_terrain *terrain, const sk_tyre_hook *h
     const size_t all = (size_t)t->nd * (size_t)t->ne;
     memcpy(t->state_s, saved_s, (size_t)t->nd * sizeof *saved_s);
     memcpy(t->state_q, saved_q, (size_t)t->nd * sizeof *saved_q);
+    memcpy(t->state_lead, saved_lead, (size_t)t->nd * sizeof *saved_lead);
+    memcpy(t->state_back, saved_back, (size_t)t->nd * sizeof *saved_back);
     memset(t->defl, 0, all * sizeof *t->defl);
     for (size_t k = 0; k < all; k++) t->contact_of[k] = -1;
     memset(t->dres, 0, (size_t)t->nd * sizeof *t->dres);

@@ -104,6 +104,10 @@ struct skog_tyre {
 
   /* State carried from step to step, per disc (§9). */
   double *state_s, *state_q; /* slip ratio and tan(slip angle) states */
+  /* The contact's leading edge on soil (§16, tyre_slip.c): the side the
+   * tread last rolled in from (+1 forward along x_w, -1 back, 0 not yet
+   * in contact) and the tread rolled since toward the other side. */
+  double *state_lead, *state_back;
 
   /* Results of the last step (for the accessors and the next step). */
   sk_wheel_frame frame;      /* the last step's wheel */

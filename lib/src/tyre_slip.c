@@ -16,6 +16,8 @@
 #include "tyre_internal.h"
 #include "vec3.h"
 
+#define SK_PI 3.14159265358979323846
+
 double sk_mu_longitudinal(double a, double b, double s) {
   double m = fabs(s);
   double mu = 1.0 - a * m - exp(-b * m);
@@ -114,6 +116,23 @@ static void soil_shear(const sk_contact *c, double x, double s, double alpha, do
   *gy = -tau * ta / slip;
 }
 
+/* The side of disc j's contact where the tread last came in: it turns only
+ * once the tread has rolled one element's arc the other way, for only then
+ * has a fresh element met the ground there. Taken from the sign of the
+ * speed alone, a braked wheel at rest whose tread rocks by micrometres
+ * (its bogie pitching) moved its leading edge from end to end of the
+ * contact each half cycle, and with it the soil's shear: a force switching
+ * with the direction of motion, which kept the machine rocking. */
+static double leading_side(skog_tyre *t, int j, double speed, double dt) {
+  const double arc = 2.0 * SK_PI * t->disc[j].r / t->ne;
+  double *lead = &t->state_lead[j], *back = &t->state_back[j];
+  if (*lead == 0) *lead = speed >= 0 ? 1 : -1; /* first contact */
+  *back += -*lead * speed * dt;
+  if (*back < 0) *back = 0;
+  if (*back >= arc) *lead = -*lead, *back = 0;
+  return *lead;
+}
+
 void sk_ring_friction(skog_tyre *t, const sk_wheel_frame *f, double dt) {
   const double a = t->p.slip_a, b = t->p.slip_b, K = t->p.lateral_k;
   for (int j = 0; j < t->nd; j++) {
@@ -126,6 +145,7 @@ void sk_ring_friction(skog_tyre *t, const sk_wheel_frame *f, double dt) {
     if (dr->count == 0) {
       /* Lifted off: the tread's deformation is gone. */
       t->state_s[j] = t->state_q[j] = 0;
+      t->state_lead[j] = t->state_back[j] = 0;
       continue;
     }
     sk_contact *cs = t->contact + dr->first;
@@ -181,7 +201,7 @@ void sk_ring_friction(skog_tyre *t, const sk_wheel_frame *f, double dt) {
     /* On soil (§16) the shear displacement grows from the contact's
      * leading edge, where the tread first meets the ground. */
     double lead = 0;
-    const int forward = V != 0 ? V > 0 : v >= 0;
+    const int forward = leading_side(t, j, V != 0 ? V : v, dt) > 0;
     for (int k = 0; k < dr->count; k++) {
       double x = dot3(cs[k].q, tx);
       if (k == 0 || (forward ? x > lead : x < lead)) lead = x;

@@ -10,6 +10,12 @@
 #   normal to the ground under its tyre): the summary's start_vertical_N
 #   splits the vertical sum into the Fz's vertical parts and friction's,
 #   which close to 0.01 % of the weight.
+# - Track 5 under the assumed forest soil, laden: the start settles (no
+#   body faster than 1e-4 m/s for 200 steps) in fewer than 6000 steps,
+#   and the vertical forces equal the weight within 1 % at t = 0. It never
+#   settled before the soil's leading edge kept its side at rest
+#   (tyre_slip.c): 60000 steps, the front left bogie still rocking at
+#   1.2e-2 m/s; it takes about 2100 now, as the hard track's 2400.
 # - The summary's per-wheel peak and mean Fz are skog-log stats' max and
 #   mean of fz[i] over the run's log, to the summary's rounding: both are
 #   over every step.
@@ -68,6 +74,14 @@ awk -v w="$w" '$1 == "start_sum_fz_N" { fz = $2 }
     if (rest > 0.0001 * w || rest < -0.0001 * w) { print "FAIL: the vertical sum is not its normal and friction parts"; exit 1 }
     if ((fz - w) / w > -0.01) { print "FAIL: the tyre-frame sum is within 1 % here: the test no longer shows the slopes"; exit 1 }
   }' "$tmp/t5.txt" || exit 1
+
+sim --track "$track5" --soil "$top/soils/forest_till_assumed.soil" --speed 0 --time 0.01 \
+  --payload 12000 --csv "$tmp/t5soil.csv" --summary "$tmp/t5soil.txt"
+w=$(awk '$1 == "weight_N" { print $2 }' "$tmp/t5soil.txt")
+steps=$(awk '$1 == "start" { print $4 }' "$tmp/t5soil.txt")
+echo "track 5 on soil, 12000 kg: $(grep '^start  *at rest' "$tmp/t5soil.txt" | sed 's/^start  *//')"
+[ "$steps" -lt 6000 ] || fail "on soil the start took $steps steps to settle"
+check "$tmp/t5soil.csv" "$w" 0 0.01 0 "track 5 on soil, 12000 kg"
 
 # The summary against skog-log stats of the same run.
 sim --track "$track5" --speed 1 --follow-line --time 3 --payload 12000 --summary "$tmp/run.txt" --lcm "$tmp/run.lcm"
