@@ -226,7 +226,8 @@ static double residuals(const sk_ring_problem *pb, const double *d, const unsign
 
 /* Newton's method on the free elements with the pinned ones held, until
  * every residual is within tol. A full step is taken when it lowers the
- * largest residual; otherwise the step is halved until the energy falls.
+ * largest residual (on soil, and the energy); otherwise the step is halved
+ * until the energy falls.
  * Returns the steps taken, or -1 if the budget ran out; work then holds
  * the residuals' Newton right side (n) and the Jacobian's diagonal (n) at
  * the final d, for the polishing step. */
@@ -243,12 +244,19 @@ static int newton(const sk_ring_problem *pb, double *d, const unsigned char *pin
     linear_solve(pb, diag, pinned, rhs, scratch);
     for (int i = 0; i < n; i++) trial[i] = d[i] + rhs[i];
     double worst_t = residuals(pb, trial, pinned, rhs_t, diag_t);
-    if (!(worst_t < worst) && !(worst_t <= tol)) {
+    double e0 = energy(pb, d);
+    double slack = 64 * DBL_EPSILON * (fabs(e0) + 1e-300) * n;
+    /* On soil the law has kinks (lifted off below z_p, the reloading line,
+     * the virgin curve): a full step that lowers the largest residual may
+     * still raise the energy, and then the next step's halving can land
+     * exactly where this one started, a cycle of two points for ever (an
+     * element on the virgin curve and lifted off its rebounded surface,
+     * sandy loam under a laden forwarder). There the energy must fall too. */
+    if ((!(worst_t < worst) && !(worst_t <= tol)) || (pb->soil && energy(pb, trial) > e0 + slack)) {
       /* Backtrack on the energy, which a Newton step of a convex problem
        * lowers when short enough; near the answer its fall is below its
        * rounding, which is allowed. */
-      double e0 = energy(pb, d), t = 1;
-      double slack = 64 * DBL_EPSILON * (fabs(e0) + 1e-300) * n;
+      double t = 1;
       for (int ls = 0; ls < 40; ls++) {
         t *= 0.5;
         for (int i = 0; i < n; i++) trial[i] = d[i] + t * rhs[i];

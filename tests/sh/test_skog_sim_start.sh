@@ -16,6 +16,10 @@
 #   settled before the soil's leading edge kept its side at rest
 #   (tyre_slip.c): 60000 steps, the front left bogie still rocking at
 #   1.2e-2 m/s; it takes about 2100 now, as the hard track's 2400.
+# - Flat ground under Wong's sandy loam, laden: the start completes (the
+#   ring's Newton steps on soil cycled between an element lifted off its
+#   rebounded surface and one on the virgin curve, "did not converge" at
+#   t = 0.09 s of relaxation) with the vertical forces the weight within 1 %.
 # - The summary's per-wheel peak and mean Fz are skog-log stats' max and
 #   mean of fz[i] over the run's log, to the summary's rounding: both are
 #   over every step.
@@ -82,6 +86,10 @@ steps=$(awk '$1 == "start" { print $4 }' "$tmp/t5soil.txt")
 echo "track 5 on soil, 12000 kg: $(grep '^start  *at rest' "$tmp/t5soil.txt" | sed 's/^start  *//')"
 [ "$steps" -lt 6000 ] || fail "on soil the start took $steps steps to settle"
 check "$tmp/t5soil.csv" "$w" 0 0.01 0 "track 5 on soil, 12000 kg"
+
+sim --track "$tmp/flat.grid" --soil "$top/soils/sandy_loam_lll_15.soil" --speed 0 --time 0.01 \
+  --payload 12000 --csv "$tmp/loam.csv" --summary "$tmp/loam.txt" || fail "sandy loam: the start failed"
+check "$tmp/loam.csv" "$w" 0 0.01 0 "flat under sandy loam, 12000 kg"
 
 # The summary against skog-log stats of the same run.
 sim --track "$track5" --speed 1 --follow-line --time 3 --payload 12000 --summary "$tmp/run.txt" --lcm "$tmp/run.lcm"
