@@ -14,6 +14,10 @@
 #include <float.h>
 #include <limits.h>
 #include <math.h>
+#include <string.h>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 #include "grid_walk.h"
 #include "patch_bernstein.h"
@@ -281,42 +285,88 @@ static double refine_root(const double F[NB], double a, double b, double tol) {
   return t;
 }
 
-/* The cubic Bernstein basis at t and its derivative. */
-SK_HOT void cubic_basis(double t, double B[4], double D[4]) {
-  double m = 1 - t;
-  B[0] = m * m * m, B[1] = 3 * t * m * m, B[2] = 3 * t * t * m, B[3] = t * t * t;
-  D[0] = -3 * m * m, D[1] = 3 * m * m - 6 * t * m, D[2] = 6 * t * m - 3 * t * t, D[3] = 3 * t * t;
+/* Two doubles side by side (the vector extension of GCC and Clang): the
+ * patch sums below run two lanes at a time. Each lane does the operations
+ * of the plain scalar form in the same order, so every result is the same
+ * to the bit, with about half the instructions. */
+typedef double sk_d2 __attribute__((vector_size(16)));
+typedef long long sk_m2 __attribute__((vector_size(16)));
+
+static inline sk_d2 d2_load(const double *p) {
+  sk_d2 v;
+  memcpy(&v, p, sizeof v); /* unaligned */
+  return v;
 }
 
-/* The patch of control net c at local (u, v), its height only: what
- * net_eval below gives as its value, to the bit (the same sums in the
- * same order). */
-SK_HOT double net_height(const double c[4][4], double u, double v) {
-  const double mu = 1 - u, mv = 1 - v;
-  const double Bu[4] = {mu * mu * mu, 3 * u * mu * mu, 3 * u * u * mu, u * u * u};
-  const double Bv[4] = {mv * mv * mv, 3 * v * mv * mv, 3 * v * v * mv, v * v * v};
-  double z = 0;
-  for (int a = 0; a < 4; a++)
-    z += Bu[a] * (c[a][0] * Bv[0] + c[a][1] * Bv[1] + c[a][2] * Bv[2] + c[a][3] * Bv[3]);
-  return z;
+/* Lane by lane, x < m ? x : m, and x > m ? x : m (of finite values):
+ * MINPD and MAXPD where there is SSE2. Taken in any order, a least or
+ * largest value is the same but for a zero's sign, which none of the
+ * comparisons they feed can see. */
+static inline sk_d2 d2_min(sk_d2 x, sk_d2 m) {
+#ifdef __SSE2__
+  return (sk_d2)_mm_min_pd((__m128d)x, (__m128d)m);
+#else
+  sk_m2 lt = x < m;
+  return (sk_d2)(((sk_m2)x & lt) | ((sk_m2)m & ~lt));
+#endif
+}
+
+static inline sk_d2 d2_max(sk_d2 x, sk_d2 m) {
+#ifdef __SSE2__
+  return (sk_d2)_mm_max_pd((__m128d)x, (__m128d)m);
+#else
+  sk_m2 gt = x > m;
+  return (sk_d2)(((sk_m2)x & gt) | ((sk_m2)m & ~gt));
+#endif
+}
+
+/* The cubic Bernstein basis at the two parameters of t's lanes, B_k =
+ * (B_k(t0), B_k(t1)), written out (no arrays: they stay in registers). */
+#define SK_CUBIC_BASIS(t, m, B0, B1, B2, B3)                                  \
+  const sk_d2 m = 1.0 - (t);                                                \
+  const sk_d2 B0 = m * m * m, B1 = 3.0 * (t) * m * m, B2 = 3.0 * (t) * (t) * m, \
+              B3 = (t) * (t) * (t)
+
+/* sum_b c[a][b] W_b, left to right, each lane its own sum. */
+#define SK_NET_ROW(c, a, W0, W1, W2, W3) \
+  ((c)[a][0] * (W0) + (c)[a][1] * (W1) + (c)[a][2] * (W2) + (c)[a][3] * (W3))
+
+/* The patch of control net c at the two points (u0, v0), (u1, v1), its
+ * height only: z = sum_a Bu_a (sum_b c[a][b] Bv_b), each point a lane;
+ * what net_eval gives as its value, to the bit (the same sums in the same
+ * order). */
+SK_HOT void net_heights(const double c[4][4], double u0, double v0, double u1, double v1,
+                        double *z0, double *z1) {
+  const sk_d2 u = {u0, u1}, v = {v0, v1};
+  SK_CUBIC_BASIS(u, mu, Bu0, Bu1, Bu2, Bu3);
+  SK_CUBIC_BASIS(v, mv, Bv0, Bv1, Bv2, Bv3);
+  const sk_d2 zero = {0, 0};
+  const sk_d2 z = zero + Bu0 * SK_NET_ROW(c, 0, Bv0, Bv1, Bv2, Bv3) +
+                  Bu1 * SK_NET_ROW(c, 1, Bv0, Bv1, Bv2, Bv3) +
+                  Bu2 * SK_NET_ROW(c, 2, Bv0, Bv1, Bv2, Bv3) +
+                  Bu3 * SK_NET_ROW(c, 3, Bv0, Bv1, Bv2, Bv3);
+  *z0 = z[0], *z1 = z[1];
 }
 
 /* The patch of control net c at local (u, v), with its derivatives along
- * u and v (per unit of the local coordinates). */
+ * u and v (per unit of the local coordinates):
+ *   row_a = sum_b c[a][b] Bv_b, drow_a = sum_b c[a][b] Dv_b,
+ *   z = sum_a Bu_a row_a, z_u = sum_a Du_a row_a, z_v = sum_a Bu_a drow_a,
+ * with (row_a, drow_a) and (z, z_v) in the two lanes. */
 SK_HOT double net_eval(const double c[4][4], double u, double v, double *pu, double *pv) {
-  double Bu[4], Du[4], Bv[4], Dv[4];
-  cubic_basis(u, Bu, Du);
-  cubic_basis(v, Bv, Dv);
-  double z = 0, zu = 0, zv = 0;
-  for (int a = 0; a < 4; a++) {
-    double row = c[a][0] * Bv[0] + c[a][1] * Bv[1] + c[a][2] * Bv[2] + c[a][3] * Bv[3];
-    double drow = c[a][0] * Dv[0] + c[a][1] * Dv[1] + c[a][2] * Dv[2] + c[a][3] * Dv[3];
-    z += Bu[a] * row;
-    zu += Du[a] * row;
-    zv += Bu[a] * drow;
-  }
-  *pu = zu, *pv = zv;
-  return z;
+  const sk_d2 t = {u, v}; /* lanes: (at u, at v) */
+  SK_CUBIC_BASIS(t, m, B0, B1, B2, B3);
+  const sk_d2 D0 = -3.0 * m * m, D1 = 3.0 * m * m - 6.0 * t * m, D2 = 6.0 * t * m - 3.0 * t * t,
+              D3 = 3.0 * t * t;
+  /* (Bv_b, Dv_b) */
+  const sk_d2 W0 = {B0[1], D0[1]}, W1 = {B1[1], D1[1]}, W2 = {B2[1], D2[1]}, W3 = {B3[1], D3[1]};
+  const sk_d2 r0 = SK_NET_ROW(c, 0, W0, W1, W2, W3), r1 = SK_NET_ROW(c, 1, W0, W1, W2, W3);
+  const sk_d2 r2 = SK_NET_ROW(c, 2, W0, W1, W2, W3), r3 = SK_NET_ROW(c, 3, W0, W1, W2, W3);
+  const sk_d2 zero = {0, 0};
+  const sk_d2 zzv = zero + B0[0] * r0 + B1[0] * r1 + B2[0] * r2 + B3[0] * r3;
+  *pu = 0.0 + D0[0] * r0[0] + D1[0] * r1[0] + D2[0] * r2[0] + D3[0] * r3[0];
+  *pv = zzv[1];
+  return zzv[0];
 }
 
 /* The ground at local (u, v) of cell (i, j) with the patch's derivatives
@@ -348,27 +398,36 @@ static int cell_crossing(const double c[4][4], double ua, double va, double ub, 
    * picks, and the factor 3 after the extreme (rounding is monotone: the
    * same value). */
   const double su = du >= 0 ? 1.0 : -1.0, sv = dv >= 0 ? 1.0 : -1.0;
-  double ue = INFINITY, ve = INFINITY; /* least of +-(differences) */
-  for (int a = 0; a < 3; a++)
-    for (int b = 0; b < 4; b++) {
-      double e = su * (c[a + 1][b] - c[a][b]), f = sv * (c[b][a + 1] - c[b][a]);
-      ue = e < ue ? e : ue;
-      ve = f < ve ? f : ve;
-    }
+  /* Two at a time: along u the rows' halves; along v each row's pairs
+   * (0, 1), (1, 2), then (1, 2), (2, 3) (a pair twice does not change a
+   * least value). */
+#define SK_DIFF_U(a, h) (su * (d2_load(&c[(a) + 1][h]) - d2_load(&c[a][h])))
+#define SK_DIFF_V(b, h) (sv * (d2_load(&c[b][(h) + 1]) - d2_load(&c[b][h])))
+  const sk_d2 ue2 = d2_min(d2_min(d2_min(SK_DIFF_U(0, 0), SK_DIFF_U(0, 2)),
+                                  d2_min(SK_DIFF_U(1, 0), SK_DIFF_U(1, 2))),
+                           d2_min(SK_DIFF_U(2, 0), SK_DIFF_U(2, 2)));
+  const sk_d2 ve2 = d2_min(d2_min(d2_min(SK_DIFF_V(0, 0), SK_DIFF_V(0, 1)),
+                                  d2_min(SK_DIFF_V(1, 0), SK_DIFF_V(1, 1))),
+                           d2_min(d2_min(SK_DIFF_V(2, 0), SK_DIFF_V(2, 1)),
+                                  d2_min(SK_DIFF_V(3, 0), SK_DIFF_V(3, 1))));
+#undef SK_DIFF_U
+#undef SK_DIFF_V
+  const double ue = ue2[0] < ue2[1] ? ue2[0] : ue2[1], ve = ve2[0] < ve2[1] ? ve2[0] : ve2[1];
   double rise_min = su * du * (3 * ue) + sv * dv * (3 * ve);
   const double tol = (SK_REFINE_TOL + 4.0 * DBL_EPSILON * s_end) / len;
   if ((zb - za) - rise_min < 0) {
     /* gap(tau) = za + (zb - za) tau - P(u(tau), v(tau)), strictly falling. */
     /* The ends need only the heights; the slopes come from the last
      * Newton point (or the start, if the ray begins under the ground). */
-    double pu, pv;
-    double g0 = za - net_height(c, ua, va);
+    double pu, pv, ha, hb;
+    net_heights(c, ua, va, ub, vb, &ha, &hb);
+    double g0 = za - ha;
     if (!(g0 > 0)) {
       *tau = 0;
       net_eval(c, ua, va, &deriv[0], &deriv[1]);
       return 1;
     }
-    double g1 = zb - net_height(c, ub, vb);
+    double g1 = zb - hb;
     if (g1 > 0) return 0;
     double lo = 0, hi = 1, t = g0 / (g0 - g1);
     for (int it = 0; it < 100; it++) {
@@ -406,32 +465,32 @@ static int cell_crossing(const double c[4][4], double ua, double va, double ub, 
   return 1;
 }
 
+/* One node row of a cell's control net (below): the two corners at its
+ * x ends, eb its y end, as the lanes (x end 0, x end 1); s holds dx/3,
+ * dy/3, dx dy/9. Returns the largest of its eight points, lane by lane. */
+SK_HOT sk_d2 net_edge(const sk_grid *g, const double s[3], size_t k, int eb, double c[4][4]) {
+  const sk_d2 flip = {1.0, -1.0}; /* at the far end of an axis the inner point lies back */
+  const sk_d2 z = d2_load(g->z + k), X = s[0] * d2_load(g->dzdx + k);
+  const sk_d2 Y = s[1] * d2_load(g->dzdy + k), XY = s[2] * d2_load(g->d2zdxdy + k);
+  const sk_d2 px = X * flip, py = eb ? -Y : Y, pxy = eb ? -(XY * flip) : XY * flip;
+  const sk_d2 c0 = z, c1 = z + px, c2 = z + py, c3 = z + px + py + pxy;
+  const int b0 = eb ? 3 : 0, b1 = eb ? 2 : 1;
+  c[0][b0] = c0[0], c[3][b0] = c0[1];
+  c[1][b0] = c1[0], c[2][b0] = c1[1];
+  c[0][b1] = c2[0], c[3][b1] = c2[1];
+  c[1][b1] = c3[0], c[2][b1] = c3[1];
+  return d2_max(d2_max(c0, c1), d2_max(c2, c3));
+}
+
 /* The control net of cell (i, j) (patch_bernstein.c's, for the bicubic
  * Hermite patch: corner n's points are z_n + (+-X)/3 + (+-Y)/3 + (+-XY)/9,
  * X = dx z_x, Y = dy z_y, XY = dx dy z_xy, signs pointing into the cell),
- * unrolled, and its largest point. */
-static double bicubic_net(const sk_grid *g, size_t i, size_t j, double c[4][4]) {
+ * and its largest point. */
+static double bicubic_net(const sk_grid *g, const double s[3], size_t i, size_t j,
+                          double c[4][4]) {
   const size_t k00 = j * g->nx + i;
-  const size_t k[2][2] = {{k00, k00 + g->nx}, {k00 + 1, k00 + g->nx + 1}}; /* [x end][y end] */
-  const double sx = g->dx / 3.0, sy = g->dy / 3.0, sxy = g->dx * g->dy / 9.0;
-  double top = -INFINITY;
-  for (int ea = 0; ea < 2; ea++)
-    for (int eb = 0; eb < 2; eb++) {
-      size_t n = k[ea][eb];
-      double z = g->z[n], X = sx * g->dzdx[n], Y = sy * g->dzdy[n], XY = sxy * g->d2zdxdy[n];
-      /* At the far end of an axis the inner point lies back along it. */
-      double px = ea ? -X : X, py = eb ? -Y : Y, pxy = ea == eb ? XY : -XY;
-      int a0 = 3 * ea, a1 = ea ? 2 : 1, b0 = 3 * eb, b1 = eb ? 2 : 1;
-      c[a0][b0] = z;
-      c[a1][b0] = z + px;
-      c[a0][b1] = z + py;
-      c[a1][b1] = z + px + py + pxy;
-      double m1 = c[a1][b0] > c[a0][b1] ? c[a1][b0] : c[a0][b1];
-      double m2 = z > c[a1][b1] ? z : c[a1][b1];
-      double m = m1 > m2 ? m1 : m2;
-      top = m > top ? m : top;
-    }
-  return top;
+  const sk_d2 top = d2_max(net_edge(g, s, k00, 0, c), net_edge(g, s, k00 + g->nx, 1, c));
+  return top[0] > top[1] ? top[0] : top[1];
 }
 
 int sk_grid_first_crossing(const skog_terrain *terrain, const double origin[3],
@@ -439,6 +498,7 @@ int sk_grid_first_crossing(const skog_terrain *terrain, const double origin[3],
                            skog_terrain_point *hit) {
   const sk_grid *g = &terrain->grid;
   const int mode = terrain->interpolation;
+  const double net_scale[3] = {g->dx / 3.0, g->dy / 3.0, g->dx * g->dy / 9.0};
   sk_axis ax, ay;
   axis_init(&ax, origin[0], dir[0], g->x0, g->dx, g->nx);
   axis_init(&ay, origin[1], dir[1], g->y0, g->dy, g->ny);
@@ -472,7 +532,7 @@ int sk_grid_first_crossing(const skog_terrain *terrain, const double origin[3],
           double q1 = bt[b1] > bt[b1 + g->nbx] ? bt[b1] : bt[b1 + g->nbx];
           quick = q1 > quick ? q1 : quick;
         }
-        top = zlow <= quick ? bicubic_net(g, i, j, c) : -INFINITY;
+        top = zlow <= quick ? bicubic_net(g, net_scale, i, j, c) : -INFINITY;
       } else if (zlow <= sk_patch_quick_top(g, i, j, mode)) {
         sk_patch_control_net(g, i, j, mode, c);
         top = -INFINITY;
