@@ -297,7 +297,9 @@ static int step(skog_tyre *t, const skog_terrain *terrain, const sk_tyre_hook *h
   int flags = 0;
   /* Bottomed: a failed step like any other, so that nothing of the last
    * step's contact is reported after it. */
-  int rc = sk_tyre_bottomed(t, terrain, &f) ? SKOG_ERANGE : sk_tyre_search(t, terrain, &f, &flags);
+  sk_disc_footprint fp[SK_DISCS_MAX];
+  sk_tyre_footprints(t, terrain, &f, fp);
+  int rc = sk_tyre_bottomed(t, terrain, fp) ? SKOG_ERANGE : sk_tyre_search(t, terrain, &f, fp, &flags);
   if (rc == SKOG_OK && hook && hook->laws) rc = hook->laws(hook->user, t, &f);
   if (rc == SKOG_OK) {
     if (t->p.interradial_model >= 0.5)

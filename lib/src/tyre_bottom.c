@@ -8,10 +8,12 @@
 
 #include "tyre_internal.h"
 
-int sk_tyre_bottomed(const skog_tyre *t, const skog_terrain *terrain, const sk_wheel_frame *f) {
+int sk_tyre_bottomed(const skog_tyre *t, const skog_terrain *terrain,
+                     const sk_disc_footprint fp[]) {
   for (int j = 0; j < t->nd; j++) {
-    double c[3];
-    sk_disc_centre(t, f, j, c);
+    const double *c = fp[j].c;
+    /* above the bound of the ground under the disc: above the ground */
+    if (c[2] > fp[j].zb) continue;
     skog_terrain_point p;
     int rc = skog_terrain_sample(terrain, c[0], c[1], &p);
     /* a failed sample (a callback's error) is the search's to report */

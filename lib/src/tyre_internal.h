@@ -140,12 +140,23 @@ int sk_wheel_frame_init(sk_wheel_frame *f, const skog_wheel_state *w);
 void sk_element_dir(const skog_tyre *t, const sk_wheel_frame *f, int i, double u[3]);
 void sk_disc_centre(const skog_tyre *t, const sk_wheel_frame *f, int j, double c[3]);
 
-/* --- tyre_bottom.c ------------------------------------------------------ */
-
-/* 1 when a disc centre is at or below the ground (the tyre has bottomed). */
-int sk_tyre_bottomed(const skog_tyre *t, const skog_terrain *terrain, const sk_wheel_frame *f);
-
 /* --- tyre_search.c ------------------------------------------------------ */
+
+/* Where a disc's rays can meet the ground: its centre c_j, the half width
+ * hl of the rectangle its rays project onto (centred under c_j, half
+ * length r_j along x_w), and z_b, an upper bound of the ground over that
+ * rectangle (sk_height_bound; +INFINITY on the reference path, which culls
+ * nothing). */
+typedef struct {
+  double c[3];
+  double hl;
+  double zb;
+} sk_disc_footprint;
+
+/* Fills fp[0 .. nd-1]. */
+void sk_tyre_footprints(const skog_tyre *t, const skog_terrain *terrain, const sk_wheel_frame *f,
+                        sk_disc_footprint fp[]);
+
 
 /* Finds every element's deflection (§3) and fills t->defl, t->contact_of,
  * t->contact (by disc; within a disc outward from straight down, element
@@ -154,7 +165,14 @@ int sk_tyre_bottomed(const skog_tyre *t, const skog_terrain *terrain, const sk_w
  * ground off the grid. Returns SKOG_OK or a negative code from a callback
  * terrain. */
 int sk_tyre_search(skog_tyre *t, const skog_terrain *terrain, const sk_wheel_frame *f,
-                    int *flags);
+                   const sk_disc_footprint fp[], int *flags);
+
+/* --- tyre_bottom.c ------------------------------------------------------ */
+
+/* 1 when a disc centre is at or below the ground (the tyre has bottomed).
+ * A centre above its footprint's bound is above the ground there. */
+int sk_tyre_bottomed(const skog_tyre *t, const skog_terrain *terrain,
+                     const sk_disc_footprint fp[]);
 
 /* --- tyre_search_grid.c ------------------------------------------------------- */
 

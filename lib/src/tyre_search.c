@@ -82,8 +82,25 @@ static int search(const skog_terrain *terrain, int how, const double cj[3], cons
   return 1;
 }
 
+/* The rectangle the disc's rays project onto: along h = x_w (horizontal)
+ * over [-r, r]; across, camber tilts z_p and spreads them by r |z_p,xy|. */
+void sk_tyre_footprints(const skog_tyre *t, const skog_terrain *terrain, const sk_wheel_frame *f,
+                        sk_disc_footprint fp[]) {
+  const double h[2] = {f->x[0], f->x[1]};
+  const double g[2] = {-f->x[1], f->x[0]};
+  const double zp_xy = hypot(f->zp[0], f->zp[1]);
+  for (int j = 0; j < t->nd; j++) {
+    const double r = t->disc[j].r;
+    sk_disc_centre(t, f, j, fp[j].c);
+    fp[j].hl = r * zp_xy;
+    fp[j].zb = t->path == SK_TYRE_PATH_REFERENCE
+                   ? INFINITY
+                   : sk_height_bound(terrain, fp[j].c, h, g, r, fp[j].hl);
+  }
+}
+
 int sk_tyre_search(skog_tyre *t, const skog_terrain *terrain, const sk_wheel_frame *f,
-                    int *flags) {
+                   const sk_disc_footprint fp[], int *flags) {
   const int nd = t->nd, ne = t->ne;
   const int reference = t->path == SK_TYRE_PATH_REFERENCE;
   const int off_grid_no_contact = t->p.outside_mode >= 0.5;
@@ -97,30 +114,20 @@ int sk_tyre_search(skog_tyre *t, const skog_terrain *terrain, const sk_wheel_fra
   t->ncontact = 0;
   t->searched = 0;
 
-  /* The rectangle the disc's rays project onto: along h = x_w (horizontal)
-   * over [-r, r]; across, camber tilts z_p and spreads them by r |z_p,xy|. */
   const double h[2] = {f->x[0], f->x[1]};
   const double g[2] = {-f->x[1], f->x[0]};
-  const double zp_xy = hypot(f->zp[0], f->zp[1]);
-
   const int is_grid = terrain->kind == SK_TERRAIN_GRID;
   for (int j = 0; j < nd; j++) {
     const double r = t->disc[j].r;
-    double cj[3];
-    sk_disc_centre(t, f, j, cj);
+    const double *cj = fp[j].c, hl = fp[j].hl, zb = fp[j].zb;
     /* The disc's footprint: its rays project inside this box. */
-    const double hl = r * zp_xy;
     const double ex = r * fabs(h[0]) + hl * fabs(g[0]), ey = r * fabs(h[1]) + hl * fabs(g[1]);
     const double lo[2] = {cj[0] - ex, cj[1] - ey}, hi[2] = {cj[0] + ex, cj[1] + ey};
-    double zb = INFINITY;
     int how = SEARCH_RAYCAST;
-    if (!reference) {
-      zb = sk_height_bound(terrain, cj, h, g, r, hl);
-      /* The tyre's own searches know no obstacles: near one, the
-       * library's raycast does the search. */
-      if (!obstacle_near(terrain, lo, hi))
-        how = is_grid ? SEARCH_GRID : terrain->kind == SK_TERRAIN_PLANE ? SEARCH_PLANE : how;
-    }
+    /* The tyre's own searches know no obstacles: near one, the library's
+     * raycast does the search. */
+    if (!reference && !obstacle_near(terrain, lo, hi))
+      how = is_grid ? SEARCH_GRID : terrain->kind == SK_TERRAIN_PLANE ? SEARCH_PLANE : how;
     /* Only a footprint that reaches off the grid needs each tip checked,
      * and each hit: a footprint inside it (with a hair for rounding) holds
      * them all. */
