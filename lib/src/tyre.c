@@ -52,6 +52,7 @@ int skog_tyre_create(const skog_tyre_params *params, skog_tyre **out, skog_error
   t->s_sat = s_peak;
   /* (29) has no peak: stop where it is within 5 % of its limit. */
   t->q_sat = tan(fmin(log(20.0) / p->lateral_k, 1.4));
+  t->alpha_sat = atan(t->q_sat);
 
   size_t ne = (size_t)t->ne, ndz = (size_t)t->nd, all = ne * ndz;
   t->cphi = malloc(ne * sizeof *t->cphi);
@@ -263,7 +264,10 @@ static void fill_output(skog_tyre *t, const sk_wheel_frame *f, skog_tyre_output 
   /* The deflection at the centre: the deepest element of the centre disc. */
   const int centre = t->nd / 2;
   double delta = 0;
-  for (int i = 0; i < t->ne; i++) delta = fmax(delta, t->defl[centre * t->ne + i]);
+  for (int i = 0; i < t->ne; i++) {
+    const double d = t->defl[centre * t->ne + i]; /* finite: fmax's answer, without the call */
+    delta = delta > d ? delta : d;
+  }
   o->deflection = delta;
   o->area_superellipse = sk_tyre_area_superellipse(t, delta);
   o->area_elements = sk_tyre_area_elements(t);

@@ -97,6 +97,7 @@ struct skog_tyre {
   double k1, k2, k, c_r;     /* per-element constants after the rescaling of §4 */
   double element_area;       /* A_e after rescaling */
   double s_sat, q_sat;       /* where the slip states stop winding up (tyre_slip.c) */
+  double alpha_sat;          /* atan(q_sat): the slip angle there */
   int path;                  /* SK_TYRE_PATH_* */
 
   double *cphi, *sphi;       /* element i at phi_i = i 2 pi / N from straight down */

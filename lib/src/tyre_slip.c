@@ -12,6 +12,7 @@
  * Relaxing q = tan(alpha) rather than alpha makes the steady state exactly
  * alpha = atan2(v_y, V_ref). No division by a speed appears anywhere. */
 #include <math.h>
+#include <string.h>
 
 #include "tyre_internal.h"
 #include "vec3.h"
@@ -195,7 +196,7 @@ void sk_ring_friction(skog_tyre *t, const sk_wheel_frame *f, double dt) {
     /* Sliding: the slip lies beyond where the curves saturate (the peak of
      * (14), 95 % of the limit of (29)), blended by the slip's direction as
      * an ellipse; the same points bound the states' wind-up. */
-    double es = s / t->s_sat, ea = alpha / atan(t->q_sat);
+    double es = s / t->s_sat, ea = alpha / t->alpha_sat;
     dr->sliding = es * es + ea * ea >= 1;
 
     /* On soil (§16) the shear displacement grows from the contact's
@@ -208,10 +209,12 @@ void sk_ring_friction(skog_tyre *t, const sk_wheel_frame *f, double dt) {
     }
     /* Each element's friction lies in its own tangent plane (§6). */
     const double mu_scale = t->p.mu_scale;
+    double etx[3], ety[3];
     for (int k = 0; k < dr->count; k++) {
       sk_contact *c = &cs[k];
-      double etx[3], ety[3];
-      ground_tangents(f, c->n, etx, ety);
+      /* Neighbours on the same face share their normal to the bit, and
+       * so their tangents. */
+      if (k == 0 || memcmp(c->n, cs[k - 1].n, sizeof c->n) != 0) ground_tangents(f, c->n, etx, ety);
       if (c->soil) {
         double gx, gy;
         soil_shear(c, fabs(lead - dot3(c->q, tx)), s, alpha, &gx, &gy);
