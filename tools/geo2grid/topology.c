@@ -1,7 +1,9 @@
 /* Triangle connectivity: counter-clockwise triangles with plan area, the
  * triangles around each vertex (compressed rows), and each triangle's
  * neighbour across each edge (found among the triangles of the edge's
- * first vertex, so linear in the mesh size). */
+ * first vertex, so linear in the mesh size: beside each triangle of a
+ * vertex's row is the vertex that follows it there, so that the search
+ * reads one short array, not the triangles). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -60,32 +62,38 @@ int g2g_topology_build(const g2g_mesh *m, g2g_topology *t, g2g_diag *d) {
   for (size_t i = 0; i < nt; i++)
     for (int c = 0; c < 3; c++) t->vt_start[t->tri[i][c] + 1]++;
   for (size_t v = 0; v < nv; v++) t->vt_start[v + 1] += t->vt_start[v];
-  {
-    size_t *fill = malloc((nv ? nv : 1) * sizeof *fill);
-    if (!fill) goto oom;
-    memcpy(fill, t->vt_start, nv * sizeof *fill);
-    for (size_t i = 0; i < nt; i++)
-      for (int c = 0; c < 3; c++) t->vt_list[fill[t->tri[i][c]]++] = (uint32_t)i;
+  /* after[s]: the vertex after v in triangle vt_list[s] (s in v's row). */
+  uint32_t *after = malloc((nt ? 3 * nt : 1) * sizeof *after);
+  size_t *fill = malloc((nv ? nv : 1) * sizeof *fill);
+  if (!after || !fill) {
+    free(after);
     free(fill);
+    goto oom;
   }
+  memcpy(fill, t->vt_start, nv * sizeof *fill);
+  for (size_t i = 0; i < nt; i++)
+    for (int c = 0; c < 3; c++) {
+      size_t s = fill[t->tri[i][c]]++;
+      t->vt_list[s] = (uint32_t)i;
+      after[s] = t->tri[i][c == 2 ? 0 : c + 1];
+    }
+  free(fill);
   for (size_t i = 0; i < nt; i++) {
     for (int c = 0; c < 3; c++) {
       /* The edge opposite vertex c runs p -> q in this triangle; its
-       * neighbour (counter-clockwise too) has it as q -> p. */
+       * neighbour (counter-clockwise too) has it as q -> p: the first
+       * other triangle of q's row where p follows q. */
       uint32_t p = t->tri[i][(c + 1) % 3], q = t->tri[i][(c + 2) % 3];
       int32_t found = -1;
-      for (size_t s = t->vt_start[q]; s < t->vt_start[q + 1] && found < 0; s++) {
-        uint32_t j = t->vt_list[s];
-        if (j == i) continue;
-        for (int e = 0; e < 3; e++)
-          if (t->tri[j][e] == q && t->tri[j][(e + 1) % 3] == p) {
-            found = (int32_t)j;
-            break;
-          }
-      }
+      for (size_t s = t->vt_start[q]; s < t->vt_start[q + 1]; s++)
+        if (after[s] == p && t->vt_list[s] != i) {
+          found = (int32_t)t->vt_list[s];
+          break;
+        }
       t->nbr[i][c] = found;
     }
   }
+  free(after);
   return 0;
 oom:
   g2g_topology_free(t);
