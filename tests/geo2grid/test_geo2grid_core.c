@@ -565,6 +565,119 @@ static void test_duplicates_and_codes(void **state) {
   g2g_names_free(&names);
 }
 
+/* --- reading ---------------------------------------------------------------- */
+
+static unsigned long long lcg_next(unsigned long long *r) {
+  *r = *r * 6364136223846793005ull + 1442695040888963407ull;
+  return *r >> 17;
+}
+
+/* Numbers as strtod reads them (bit for bit), the common ones by the
+ * reader's fast path and the rest by strtod itself; and what is not a
+ * number refused. */
+static void test_numbers_as_strtod(void **state) {
+  (void)state;
+  unsigned long long r = 12345;
+  char buf[40];
+  for (int it = 0; it < 200000; it++) {
+    int k = 0, len = 1 + (int)(lcg_next(&r) % 19), point = (int)(lcg_next(&r) % (unsigned)(len + 2));
+    unsigned long long sign = lcg_next(&r) % 4;
+    if (sign == 0) buf[k++] = '-';
+    if (sign == 1) buf[k++] = '+';
+    for (int i = 0; i < len; i++) {
+      if (i == point) buf[k++] = '.';
+      buf[k++] = (char)('0' + lcg_next(&r) % 10);
+    }
+    if (point == len) buf[k++] = '.';
+    if (it % 7 == 0) k += sprintf(buf + k, "e%d", (int)(lcg_next(&r) % 41) - 20);
+    buf[k] = '\0';
+    double v = -1, w = strtod(buf, NULL);
+    assert_int_equal(g2g_parse_number(buf, (size_t)k, &v), 0);
+    if (memcmp(&v, &w, sizeof v) != 0) fail_msg("%s: %.17g, strtod %.17g", buf, v, w);
+  }
+  const char *bad[] = {"", "+", "-", ".", "1.2.3", "1e", "--1", "1-", " 1", "0x10", "nan", "inf", "1,5"};
+  for (size_t i = 0; i < sizeof bad / sizeof *bad; i++) {
+    double v;
+    if (g2g_parse_number(bad[i], strlen(bad[i]), &v) == 0) fail_msg("'%s' read as %g", bad[i], v);
+  }
+}
+
+/* An xyz file of n data lines (with comments, blank lines and CRLF among
+ * them), line `bad` (0: none) with a y that is no number; line_of[i]: the
+ * line of point i. */
+static char *xyz_text(size_t n, size_t bad, size_t *len, size_t *line_of) {
+  size_t cap = 48 * n + 64, o = 0, line = 0, i = 0;
+  char *t = malloc(cap);
+  assert_non_null(t);
+  unsigned long long r = 99;
+  o += (size_t)sprintf(t + o, "# x y z\n");
+  line++;
+  while (i < n) {
+    line++;
+    if (line % 1009 == 0) {
+      o += (size_t)sprintf(t + o, "%s", line % 2 ? "\n" : "  # a remark\n");
+      continue;
+    }
+    double x = (double)(lcg_next(&r) % 100000000) / 1000, y = (double)(lcg_next(&r) % 1000000) / 1e4;
+    double z = ((double)(lcg_next(&r) % 2000000) - 1e6) * 1.234567e-7;
+    if (line == bad)
+      o += (size_t)sprintf(t + o, "%.3f 1.2.3 %.9g\n", x, z);
+    else
+      o += (size_t)sprintf(t + o, "%.3f %.4f %.9g%s", x, y, z, line % 13 == 0 ? "\r\n" : "\n");
+    line_of[i++] = line;
+  }
+  *len = o;
+  return t;
+}
+
+/* A file large enough to be parsed in parallel: the same points as read
+ * line by line, and the first bad line named by its number in the file. */
+static void test_xyz_in_parallel(void **state) {
+  (void)state;
+  size_t n = 300000, len;
+  size_t *line_of = malloc(n * sizeof *line_of);
+  assert_non_null(line_of);
+  char *t = xyz_text(n, 0, &len, line_of);
+  assert_true(len > (8u << 20)); /* above the reader's threshold */
+  g2g_mesh m;
+  g2g_mesh_init(&m);
+  g2g_diag d = {.quiet = 1};
+  assert_int_equal(g2g_read_xyz("big.xyz", t, len, &m, &d), 0);
+  assert_int_equal(m.npts, n);
+  /* Each point as strtod reads its line. */
+  const char *p = t;
+  size_t i = 0;
+  for (size_t line = 1; i < n; line++) {
+    const char *nl = strchr(p, '\n');
+    if (line == line_of[i]) {
+      char *e;
+      double x = strtod(p, &e), y = strtod(e, &e), z = strtod(e, &e);
+      if (m.pts[i].x != x || m.pts[i].y != y || m.pts[i].z != z || m.pts[i].mu != -1)
+        fail_msg("point %zu (line %zu) read as %.17g %.17g %.17g", i, line, m.pts[i].x,
+                 m.pts[i].y, m.pts[i].z);
+      i++;
+    }
+    p = nl + 1;
+  }
+  g2g_mesh_free(&m);
+  free(t);
+  /* A bad line early and one late: each named, as the only one. */
+  size_t bads[2] = {line_of[n / 50], line_of[n - 3]};
+  for (int k = 0; k < 2; k++) {
+    t = xyz_text(n, bads[k], &len, line_of);
+    g2g_mesh_init(&m);
+    memset(&d, 0, sizeof d);
+    d.quiet = 1;
+    assert_int_equal(g2g_read_xyz("big.xyz", t, len, &m, &d), -1);
+    char want[128];
+    snprintf(want, sizeof want, "big.xyz:%zu: column 2 (y): '1.2.3' is not a number", bads[k]);
+    assert_string_equal(d.error, want);
+    g2g_mesh_free(&m);
+    free(t);
+  }
+  free(line_of);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_patch_reproduces_quadratics),
@@ -577,6 +690,8 @@ int main(void) {
       cmocka_unit_test(test_reduction),
       cmocka_unit_test(test_units_override_and_feet),
       cmocka_unit_test(test_duplicates_and_codes),
+      cmocka_unit_test(test_numbers_as_strtod),
+      cmocka_unit_test(test_xyz_in_parallel),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

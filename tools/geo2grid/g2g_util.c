@@ -157,7 +157,36 @@ int g2g_read_file(const char *path, char **data, size_t *len, g2g_diag *d) {
   return 0;
 }
 
+/* The powers of ten that a double holds exactly. */
+static const double exact_pow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                     1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+
 int g2g_parse_number(const char *s, size_t n, double *out) {
+  /* The common case first, [+-]digits[.digits] with at most 15 digits:
+   * they make an integer below 2^53 and the point a power of ten below
+   * 1e16, both exact doubles, so one division rounds the quotient
+   * correctly, as strtod does (Clinger's fast path): the same double, at
+   * a fraction of the time (a survey of 10^7 points has 3 10^7 of them). */
+  size_t i = 0;
+  int neg = 0, digits = 0, frac = 0, point = 0;
+  uint64_t m = 0;
+  if (i < n && (s[i] == '+' || s[i] == '-')) neg = s[i++] == '-';
+  for (; i < n; i++) {
+    if (s[i] >= '0' && s[i] <= '9') {
+      if (++digits > 15) break;
+      m = 10 * m + (uint64_t)(s[i] - '0');
+      frac += point;
+    } else if (s[i] == '.' && !point) {
+      point = 1;
+    } else {
+      break;
+    }
+  }
+  if (i == n && digits > 0) {
+    double v = (double)m / exact_pow10[frac];
+    *out = neg ? -v : v;
+    return 0;
+  }
   /* strtod accepts "inf", "nan", hex and leading space; survey files have
    * none of these, so anything but [+-]digits[.digits][e[+-]digits] is
    * refused */

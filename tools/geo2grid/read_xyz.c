@@ -3,9 +3,17 @@
  * '#' starts a comment. The first data line may be a header naming the
  * columns (x/e/east/easting, y/n/north/northing, z/h/elevation/height,
  * mu/friction); then the columns may come in any order and others are
- * skipped. */
+ * skipped.
+ *
+ * A large file is parsed on as many threads as there are processors (up
+ * to 8), each a run of whole lines after the first data line (which
+ * settles the columns), straight into the points' array; the points and
+ * the first error, by line, are those of reading it line by line. */
+#include <pthread.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "g2g_read.h"
 
@@ -59,71 +67,216 @@ static int header_column(const xyz_tok *t) {
   return -1;
 }
 
-int g2g_read_xyz(const char *name, const char *data, size_t len, g2g_mesh *out, g2g_diag *d) {
+/* The columns, as the header or the first data line set them. */
+typedef struct {
+  int col[4]; /* column of x, y, z, mu; mu may be absent */
+  int have_header, seen_data, ncols;
+} xyz_layout;
+
+/* One line (comment stripped): 1 if it holds no point (blank, or the
+ * header, which sets the layout), 0 with the point in val, -1 on error. */
+static int xyz_line(const char *name, size_t line, const char *s, size_t n, xyz_layout *lay,
+                    double val[4], g2g_diag *d) {
   static const char *what[4] = {"x", "y", "z", "mu"};
-  const char *pos = data, *end = data + len, *s;
-  size_t n, line = 0, points = 0;
-  int col[4] = {0, 1, 2, 3}; /* column of x, y, z, mu; mu may be absent */
-  int have_header = 0, seen_data = 0, ncols = -1;
   xyz_tok tok[XYZ_MAX_COLS];
   char q[64];
+  int *col = lay->col;
+  int nt = split(s, n, tok, XYZ_MAX_COLS);
+  if (nt < 0) return g2g_fail(d, "%s:%zu: more than %d columns", name, line, XYZ_MAX_COLS);
+  if (nt == 0) return 1;
+  double v;
+  if (!lay->seen_data && !lay->have_header && g2g_parse_number(tok[0].s, tok[0].n, &v) != 0 &&
+      tok[0].n > 0) {
+    /* A header: every column is a name, and x, y, z must be among them. */
+    col[0] = col[1] = col[2] = col[3] = -1;
+    for (int k = 0; k < nt; k++) {
+      int c = header_column(&tok[k]);
+      if (c >= 0) {
+        if (col[c] >= 0)
+          return g2g_fail(d, "%s:%zu: header: column %s named twice", name, line, what[c]);
+        col[c] = k;
+      }
+    }
+    for (int c = 0; c < 3; c++)
+      if (col[c] < 0)
+        return g2g_fail(d, "%s:%zu: header: no %s column (a header names x, y, z and maybe mu)",
+                        name, line, what[c]);
+    lay->have_header = 1;
+    lay->ncols = nt;
+    return 1;
+  }
+  lay->seen_data = 1;
+  if (!lay->have_header && lay->ncols < 0) {
+    if (nt != 3 && nt != 4)
+      return g2g_fail(d, "%s:%zu: expected 3 or 4 columns (x y z [mu]), found %d", name, line, nt);
+    lay->ncols = nt;
+    if (nt == 3) col[3] = -1;
+  }
+  if (nt != lay->ncols)
+    return g2g_fail(d, "%s:%zu: expected %d columns like the lines before, found %d", name, line,
+                    lay->ncols, nt);
+  val[0] = val[1] = val[2] = 0;
+  val[3] = -1;
+  for (int c = 0; c < 4; c++) {
+    if (col[c] < 0) continue;
+    const xyz_tok *t = &tok[col[c]];
+    if (g2g_parse_number(t->s, t->n, &val[c]) != 0)
+      return g2g_fail(d, "%s:%zu: column %d (%s): %s is not a number", name, line, col[c] + 1,
+                      what[c], g2g_quote(q, sizeof q, t->s, t->n));
+  }
+  if (col[3] >= 0 && val[3] < 0)
+    return g2g_fail(d, "%s:%zu: column %d (mu): friction %g is negative", name, line, col[3] + 1,
+                    val[3]);
+  return g2g_check_point(d, name, line, val[0], val[1], val[2], val[3]);
+}
+
+static const char *strip_comment(const char *s, size_t *n) {
+  const char *hash = memchr(s, '#', *n);
+  if (hash) *n = (size_t)(hash - s);
+  return s;
+}
+
+/* --- in parallel ------------------------------------------------------------ */
+
+#define XYZ_PARALLEL_FROM (4u << 20) /* bytes after the first data line */
+#define XYZ_MAX_THREADS 8
+
+/* A run of whole lines [s, e), its points written from pts on. */
+typedef struct {
+  const char *s, *e;
+  const xyz_layout *lay;
+  size_t lines;      /* counted, then parsed (up to the bad one) */
+  g2g_point *pts;
+  size_t npts;
+  int bad;           /* line `lines` of the run is wrong */
+} xyz_chunk;
+
+static size_t count_lines(const char *s, const char *e) {
+  size_t n = 0;
+  for (const char *p = s; p < e; n++) {
+    const char *nl = memchr(p, '\n', (size_t)(e - p));
+    p = nl ? nl + 1 : e;
+  }
+  return n;
+}
+
+static void *chunk_count(void *arg) {
+  xyz_chunk *c = arg;
+  c->lines = count_lines(c->s, c->e);
+  return NULL;
+}
+
+static void *chunk_parse(void *arg) {
+  xyz_chunk *c = arg;
+  xyz_layout lay = *c->lay; /* settled: nothing below changes it */
+  g2g_diag local = {.quiet = 1};
+  const char *pos = c->s, *s;
+  size_t n;
+  c->lines = 0;
+  while ((s = g2g_next_line(&pos, c->e, &n)) != NULL) {
+    c->lines++;
+    double val[4];
+    strip_comment(s, &n);
+    int rc = xyz_line("", c->lines, s, n, &lay, val, &local);
+    if (rc < 0) {
+      c->bad = 1;
+      return NULL;
+    }
+    if (rc == 0) c->pts[c->npts++] = (g2g_point){val[0], val[1], val[2], val[3]};
+  }
+  return NULL;
+}
+
+/* Runs fn on every chunk, on threads (the first on this one). */
+static void run_chunks(void *(*fn)(void *), xyz_chunk *c, int n) {
+  pthread_t th[XYZ_MAX_THREADS];
+  int started[XYZ_MAX_THREADS] = {0};
+  for (int k = 1; k < n; k++) started[k] = pthread_create(&th[k], NULL, fn, &c[k]) == 0;
+  fn(&c[0]);
+  for (int k = 1; k < n; k++) {
+    if (started[k]) pthread_join(th[k], NULL);
+    else fn(&c[k]);
+  }
+}
+
+/* The lines [pos, end) after line `line`, in parallel. 0 done, 1 not
+ * taken (do them line by line), -1 on error (d). */
+static int read_parallel(const char *name, const char *pos, const char *end, size_t line,
+                         const xyz_layout *lay, g2g_mesh *out, g2g_diag *d) {
+  long cpus = sysconf(_SC_NPROCESSORS_ONLN);
+  int nthreads = cpus < 2 ? 1 : cpus > XYZ_MAX_THREADS ? XYZ_MAX_THREADS : (int)cpus;
+  if (nthreads < 2 || (size_t)(end - pos) < XYZ_PARALLEL_FROM) return 1;
+  xyz_chunk c[XYZ_MAX_THREADS];
+  memset(c, 0, sizeof c);
+  const char *a = pos;
+  for (int k = 0; k < nthreads; k++) {
+    const char *b = k + 1 == nthreads ? end : pos + (size_t)(end - pos) * (size_t)(k + 1) / (size_t)nthreads;
+    if (b < a) b = a;
+    const char *nl = b < end ? memchr(b, '\n', (size_t)(end - b)) : NULL;
+    b = k + 1 == nthreads || !nl ? end : nl + 1;
+    c[k].s = a;
+    c[k].e = b;
+    c[k].lay = lay;
+    a = b;
+  }
+  run_chunks(chunk_count, c, nthreads);
+  size_t total = 0;
+  for (int k = 0; k < nthreads; k++) total += c[k].lines;
+  if (total > UINT32_MAX - out->npts) return 1; /* let the line by line path say where */
+  size_t need = out->npts + total;
+  if (need > out->cap_pts) {
+    void *q = realloc(out->pts, (need ? need : 1) * sizeof *out->pts);
+    if (!q) return g2g_fail(d, "%s:%zu: out of memory", name, line + 1);
+    out->pts = q;
+    out->cap_pts = need;
+  }
+  size_t at = out->npts;
+  for (int k = 0; k < nthreads; k++) {
+    c[k].pts = out->pts + at;
+    at += c[k].lines;
+  }
+  run_chunks(chunk_parse, c, nthreads);
+  /* The runs' points one after another, up to the first bad line. */
+  for (int k = 0; k < nthreads; k++) {
+    if (c[k].pts != out->pts + out->npts)
+      memmove(out->pts + out->npts, c[k].pts, c[k].npts * sizeof *out->pts);
+    out->npts += c[k].npts;
+    if (c[k].bad) {
+      /* Once more, to word the error with its line in the file. */
+      const char *p = c[k].s, *s = NULL;
+      size_t n = 0;
+      for (size_t l = 0; l < c[k].lines; l++) s = g2g_next_line(&p, c[k].e, &n);
+      xyz_layout again = *lay;
+      double val[4];
+      strip_comment(s, &n);
+      xyz_line(name, line + c[k].lines, s, n, &again, val, d);
+      return -1;
+    }
+    line += c[k].lines;
+  }
+  return 0;
+}
+
+/* --- line by line ----------------------------------------------------------- */
+
+int g2g_read_xyz(const char *name, const char *data, size_t len, g2g_mesh *out, g2g_diag *d) {
+  const char *pos = data, *end = data + len, *s;
+  size_t n, line = 0, points = 0;
+  xyz_layout lay = {{0, 1, 2, 3}, 0, 0, -1};
   while ((s = g2g_next_line(&pos, end, &n)) != NULL) {
     line++;
-    const char *hash = memchr(s, '#', n);
-    if (hash) n = (size_t)(hash - s);
-    int nt = split(s, n, tok, XYZ_MAX_COLS);
-    if (nt < 0)
-      return g2g_fail(d, "%s:%zu: more than %d columns", name, line, XYZ_MAX_COLS);
-    if (nt == 0) continue;
-    double v;
-    if (!seen_data && !have_header && g2g_parse_number(tok[0].s, tok[0].n, &v) != 0 &&
-        tok[0].n > 0) {
-      /* A header: every column is a name, and x, y, z must be among them. */
-      col[0] = col[1] = col[2] = col[3] = -1;
-      for (int k = 0; k < nt; k++) {
-        int c = header_column(&tok[k]);
-        if (c >= 0) {
-          if (col[c] >= 0)
-            return g2g_fail(d, "%s:%zu: header: column %s named twice", name, line, what[c]);
-          col[c] = k;
-        }
-      }
-      for (int c = 0; c < 3; c++)
-        if (col[c] < 0)
-          return g2g_fail(d, "%s:%zu: header: no %s column (a header names x, y, z and maybe mu)",
-                          name, line, what[c]);
-      have_header = 1;
-      ncols = nt;
-      continue;
-    }
-    seen_data = 1;
-    if (!have_header) {
-      if (ncols < 0) {
-        if (nt != 3 && nt != 4)
-          return g2g_fail(d, "%s:%zu: expected 3 or 4 columns (x y z [mu]), found %d", name, line,
-                          nt);
-        ncols = nt;
-        if (nt == 3) col[3] = -1;
-      }
-    }
-    if (nt != ncols)
-      return g2g_fail(d, "%s:%zu: expected %d columns like the lines before, found %d", name, line,
-                      ncols, nt);
-    double val[4] = {0, 0, 0, -1};
-    for (int c = 0; c < 4; c++) {
-      if (col[c] < 0) continue;
-      const xyz_tok *t = &tok[col[c]];
-      if (g2g_parse_number(t->s, t->n, &val[c]) != 0)
-        return g2g_fail(d, "%s:%zu: column %d (%s): %s is not a number", name, line, col[c] + 1,
-                        what[c], g2g_quote(q, sizeof q, t->s, t->n));
-    }
-    if (col[3] >= 0 && val[3] < 0)
-      return g2g_fail(d, "%s:%zu: column %d (mu): friction %g is negative", name, line,
-                      col[3] + 1, val[3]);
-    if (g2g_check_point(d, name, line, val[0], val[1], val[2], val[3])) return -1;
+    double val[4];
+    strip_comment(s, &n);
+    int rc = xyz_line(name, line, s, n, &lay, val, d);
+    if (rc < 0) return -1;
+    if (rc > 0) continue;
     if (g2g_mesh_add_point(out, val[0], val[1], val[2], val[3]))
       return g2g_fail(d, "%s:%zu: out of memory", name, line);
     points++;
+    if (points == 1) { /* the layout is settled: the rest may go in parallel */
+      rc = read_parallel(name, pos, end, line, &lay, out, d);
+      if (rc <= 0) return rc;
+    }
   }
   if (!points) return g2g_fail(d, "%s:%zu: no points", name, line ? line : 1);
   return 0;
