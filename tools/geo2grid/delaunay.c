@@ -3,8 +3,11 @@
  * paraboloid. Options as scipy.spatial.Delaunay uses them: Qbb scales the
  * lifted coordinate, Qc keeps coplanar points, Qz adds a point at infinity
  * for cospherical input (a regular grid), Q12 allows wide facets from
- * such input, Qt triangulates the non-simplicial facets. Qhull's messages
- * are caught so that a failure is one line.
+ * such input, Qt triangulates the non-simplicial facets. Q5 skips Qhull's
+ * final check of the outer planes (qh_check_maxout: every point tested
+ * against its facet again, for the planes' offsets), which nothing here
+ * reads: the facets are the same, in 2.5 % fewer instructions. Qhull's
+ * messages are caught so that a failure is one line.
  *
  * Qhull's time per point grows with the input (4 us a point at 5000
  * points, 13 us at 10^6 here: the caches), so a large survey is cut into
@@ -80,7 +83,7 @@ static int qhull_run(coordT *xy, const uint32_t *id, size_t n, tri_filter keep, 
   qhT *qh = &qh_qh;
   QHULL_LIB_CHECK
   qh_zero(qh, errfile);
-  char options[] = "qhull d Qbb Qc Qz Q12 Qt";
+  char options[] = "qhull d Qbb Qc Qz Q12 Qt Q5";
   int exitcode = qh_new_qhull(qh, 2, (int)n, xy, False, options, NULL, errfile);
   int rc = 0;
   if (exitcode) {
