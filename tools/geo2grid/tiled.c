@@ -86,32 +86,73 @@ static size_t tile_index(const tiling *w, double x, double y) {
   return tile_of(y, w->y0, w->th, w->ty) * w->tx + tile_of(x, w->x0, w->tw, w->tx);
 }
 
+/* fn(jobs[k]) for k < n, on threads (the first on this one). */
+static void on_threads(void *(*fn)(void *), void *jobs, size_t size, int n) {
+  pthread_t th[MAX_THREADS];
+  int started[MAX_THREADS] = {0};
+  for (int k = 1; k < n; k++) started[k] = pthread_create(&th[k], NULL, fn, (char *)jobs + (size_t)k * size) == 0;
+  fn(jobs);
+  for (int k = 1; k < n; k++) {
+    if (started[k]) pthread_join(th[k], NULL);
+    else fn((char *)jobs + (size_t)k * size);
+  }
+}
+
+static int thread_count(void) {
+  long cpus = sysconf(_SC_NPROCESSORS_ONLN);
+  return cpus < 1 ? 1 : cpus > MAX_THREADS ? MAX_THREADS : (int)cpus;
+}
+
+typedef struct {
+  const tiling *w;
+  size_t a, b;
+  uint32_t *key;
+} key_share;
+
+static void *tile_keys(void *arg) {
+  key_share *k = arg;
+  const g2g_point *p = k->w->m->pts;
+  for (size_t i = k->a; i < k->b; i++) k->key[i] = (uint32_t)tile_index(k->w, p[i].x, p[i].y);
+  return NULL;
+}
+
 /* The points reordered tile by tile, in place (each point moved once to
- * its tile's next free slot: an American flag sort). */
+ * its tile's next free slot: an American flag sort). Each point's tile is
+ * worked out once, on every processor, and moves with it. */
 static int bucket(tiling *w) {
   size_t nt = w->tx * w->ty, n = w->m->npts;
   g2g_point *p = w->m->pts;
   size_t *next = malloc(nt * sizeof *next);
+  uint32_t *key = malloc((n ? n : 1) * sizeof *key);
   w->start = calloc(nt + 1, sizeof *w->start);
-  if (!next || !w->start) {
+  if (!next || !key || !w->start || nt > UINT32_MAX) {
     free(next);
+    free(key);
     return -1;
   }
-  for (size_t k = 0; k < n; k++) w->start[tile_index(w, p[k].x, p[k].y) + 1]++;
+  int nthreads = n < 100000 ? 1 : thread_count();
+  key_share ks[MAX_THREADS];
+  for (int k = 0; k < nthreads; k++)
+    ks[k] = (key_share){w, n * (size_t)k / (size_t)nthreads, n * (size_t)(k + 1) / (size_t)nthreads, key};
+  on_threads(tile_keys, ks, sizeof *ks, nthreads);
+  for (size_t k = 0; k < n; k++) w->start[key[k] + 1]++;
   for (size_t t = 0; t < nt; t++) w->start[t + 1] += w->start[t];
   memcpy(next, w->start, nt * sizeof *next);
   for (size_t b = 0; b < nt; b++)
     while (next[b] < w->start[b + 1]) {
-      size_t k = tile_index(w, p[next[b]].x, p[next[b]].y);
+      size_t k = key[next[b]];
       if (k == b) {
         next[b]++;
         continue;
       }
       g2g_point s = p[next[k]];
-      p[next[k]++] = p[next[b]];
+      p[next[k]] = p[next[b]];
       p[next[b]] = s;
+      key[next[b]] = key[next[k]];
+      next[k]++;
     }
   free(next);
+  free(key);
   return 0;
 }
 
@@ -761,8 +802,7 @@ int g2g_tiled(g2g_mesh *m, const g2g_options *o, int method, double overshoot, g
   }
   w.max_edge = res->max_edge;
   pthread_mutex_init(&w.lock, NULL);
-  long cpus = sysconf(_SC_NPROCESSORS_ONLN);
-  int nthreads = cpus < 1 ? 1 : cpus > MAX_THREADS ? MAX_THREADS : (int)cpus;
+  int nthreads = thread_count();
   pthread_t th[MAX_THREADS];
   int started[MAX_THREADS] = {0};
   for (int k = 1; k < nthreads; k++) started[k] = pthread_create(&th[k], NULL, worker, &w) == 0;
