@@ -57,6 +57,9 @@ static double diff_along(const double *f, size_t k, size_t n, size_t stride, dou
 
 void sk_grid_derive(sk_grid *g, int derive_slopes) {
   size_t nx = g->nx, ny = g->ny;
+  g->net_scale[0] = g->dx / 3.0;
+  g->net_scale[1] = g->dy / 3.0;
+  g->net_scale[2] = g->dx * g->dy / 9.0;
   for (size_t j = 0; j < ny; j++) {
     for (size_t i = 0; i < nx; i++) {
       size_t k = j * nx + i;

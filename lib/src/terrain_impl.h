@@ -42,6 +42,10 @@ typedef struct {
    * that row. nbx blocks a row, ny rows, in the layers' allocation. */
   size_t nbx;
   double *block_top_linear, *block_top_cubic;
+  /* dx/3, dy/3 and dx dy/9: a bicubic cell's control net holds its
+   * corners' slopes and cross derivative in these shares (set by
+   * sk_grid_derive). */
+  double net_scale[3];
 } sk_grid;
 
 #define SK_GRID_BLOCK 8
@@ -53,7 +57,7 @@ typedef struct {
  * definition, so that the block maxima and a node-by-node scan agree to the
  * bit. */
 static inline double sk_grid_node_top_cubic(const sk_grid *g, size_t k) {
-  const double cx = g->dx / 3.0, cy = g->dy / 3.0, cxy = g->dx * g->dy / 9.0;
+  const double cx = g->net_scale[0], cy = g->net_scale[1], cxy = g->net_scale[2];
   return g->z[k] + cx * fabs(g->dzdx[k]) + cy * fabs(g->dzdy[k]) +
          cxy * fabs(g->d2zdxdy[k]);
 }

@@ -486,9 +486,9 @@ SK_HOT sk_d2 net_edge(const sk_grid *g, const double s[3], size_t k, int eb, dou
  * Hermite patch: corner n's points are z_n + (+-X)/3 + (+-Y)/3 + (+-XY)/9,
  * X = dx z_x, Y = dy z_y, XY = dx dy z_xy, signs pointing into the cell),
  * and its largest point. */
-static double bicubic_net(const sk_grid *g, const double s[3], size_t i, size_t j,
-                          double c[4][4]) {
+static double bicubic_net(const sk_grid *g, size_t i, size_t j, double c[4][4]) {
   const size_t k00 = j * g->nx + i;
+  const double *s = g->net_scale;
   const sk_d2 top = d2_max(net_edge(g, s, k00, 0, c), net_edge(g, s, k00 + g->nx, 1, c));
   return top[0] > top[1] ? top[0] : top[1];
 }
@@ -498,7 +498,6 @@ int sk_grid_first_crossing(const skog_terrain *terrain, const double origin[3],
                            skog_terrain_point *hit) {
   const sk_grid *g = &terrain->grid;
   const int mode = terrain->interpolation;
-  const double net_scale[3] = {g->dx / 3.0, g->dy / 3.0, g->dx * g->dy / 9.0};
   sk_axis ax, ay;
   axis_init(&ax, origin[0], dir[0], g->x0, g->dx, g->nx);
   axis_init(&ay, origin[1], dir[1], g->y0, g->dy, g->ny);
@@ -532,7 +531,7 @@ int sk_grid_first_crossing(const skog_terrain *terrain, const double origin[3],
           double q1 = bt[b1] > bt[b1 + g->nbx] ? bt[b1] : bt[b1 + g->nbx];
           quick = q1 > quick ? q1 : quick;
         }
-        top = zlow <= quick ? bicubic_net(g, net_scale, i, j, c) : -INFINITY;
+        top = zlow <= quick ? bicubic_net(g, i, j, c) : -INFINITY;
       } else if (zlow <= sk_patch_quick_top(g, i, j, mode)) {
         sk_patch_control_net(g, i, j, mode, c);
         top = -INFINITY;
