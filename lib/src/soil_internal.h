@@ -13,10 +13,11 @@
 #include "soil_params.h"
 
 /* One grid node's memory: the largest total sinkage it has carried and the
- * plastic sinkage that stays (both below the undisturbed surface, m). An
- * untouched node is {0, 0}. */
+ * plastic sinkage that stays (both below the undisturbed surface, m), and
+ * z_max^n, so that the next deepening's compaction work needs one power
+ * (Z^n) rather than two. An untouched node is all zero. */
 typedef struct {
-  double z_max, z_p;
+  double z_max, z_p, zn_max;
 } sk_soil_node;
 
 /* Nodes are stored in square tiles allocated on first touch and found by
@@ -43,6 +44,15 @@ typedef struct {
   int valid;
 } sk_soil_cursor;
 #define SK_SOIL_CURSOR_INIT {0, 0, NULL, 0}
+
+/* sk_soil_tiles_get_at's quick case, inline for the nodes of a patch: the
+ * node (i, j) if the cursor's tile holds it, else NULL (then call
+ * sk_soil_tiles_get_at). */
+static inline sk_soil_node *sk_soil_cursor_node(const sk_soil_cursor *c, size_t i, size_t j) {
+  if (c->tile && c->ti == i / SK_SOIL_TILE && c->tj == j / SK_SOIL_TILE)
+    return &c->tile->node[(j % SK_SOIL_TILE) * SK_SOIL_TILE + i % SK_SOIL_TILE];
+  return NULL;
+}
 
 /* The node (i, j), or NULL if never touched. */
 const sk_soil_node *sk_soil_tiles_find(const sk_soil_tiles *s, size_t i, size_t j);

@@ -72,68 +72,90 @@ int sk_soil_law_at_cursor(const skog_soil *s, sk_soil_cursor *cur, double x, dou
   return 1;
 }
 
-/* Node (i, j) loaded to total sinkage Z (cur NULL: the reference path). */
+/* Node nd loaded to total sinkage Z: if that passes its largest, the
+ * virgin curve's work on the node's cell from the old largest sinkage to
+ * the new one (Bekker's compaction work) and the plastic sinkage that
+ * stays. The fast path takes Z^(n+1) as Z Z^n from the Z^n the plastic
+ * sinkage needs anyway, and the old one as z0 z0^n from the node: the same
+ * to rounding; the reference computes each power on its own. */
+static inline void press(skog_soil *s, sk_soil_node *nd, double K, double Z, int reference,
+                         double *work) {
+  if (!(Z > nd->z_max)) return;
+  const double np1 = s->p.n + 1, z0 = nd->z_max;
+  const double zn = pow(Z, s->p.n);
+  if (!reference) {
+    *work += s->dx * s->dy * K * (Z * zn - z0 * nd->zn_max) / np1;
+    const double zp = Z - K * zn / s->p.k_unload;
+    nd->z_p = zp > 0 ? zp : 0;
+  } else {
+    *work += s->dx * s->dy * K * (pow(Z, np1) - pow(z0, np1)) / np1;
+    nd->z_p = plastic(s, K, Z, NULL);
+  }
+  if (z0 == 0) s->tiles.touched++;
+  nd->z_max = Z;
+  nd->zn_max = zn;
+  if (nd->z_p > s->rut_max) s->rut_max = nd->z_p;
+}
+
+/* Room for `more` loads in rec. */
+static int reserve(sk_soil_record *rec, size_t more) {
+  if (rec->nload + more <= rec->load_cap) return SKOG_OK;
+  size_t cap = rec->load_cap ? 2 * rec->load_cap : 256;
+  while (cap < rec->nload + more) cap *= 2;
+  sk_soil_load *l = realloc(rec->load, cap * sizeof *l);
+  if (!l) return SKOG_ENOMEM;
+  rec->load = l, rec->load_cap = cap;
+  return SKOG_OK;
+}
+
+/* Node (i, j) loaded to total sinkage Z, found through the cursor (NULL:
+ * the hash, the reference path), and recorded in rec. */
 static int press_node(skog_soil *s, sk_soil_cursor *cur, sk_soil_record *rec, double K, size_t i,
                       size_t j, double Z, double *work) {
-  sk_soil_node *nd = sk_soil_tiles_get_at(&s->tiles, cur, i, j);
+  sk_soil_node *nd = cur ? sk_soil_cursor_node(cur, i, j) : NULL;
+  if (!nd) nd = sk_soil_tiles_get_at(&s->tiles, cur, i, j);
   if (!nd) return SKOG_ENOMEM;
-  if (Z > nd->z_max) {
-    const double np1 = s->p.n + 1, z0 = nd->z_max;
-    /* the virgin curve's work on the node's cell, from the old largest
-     * sinkage to the new one: Bekker's compaction work. The fast path
-     * takes Z^(n+1) as Z Z^n from the Z^n the plastic sinkage needs
-     * anyway, and no power of a fresh node's 0: the same to rounding. */
-    if (cur) {
-      const double zn = pow(Z, s->p.n), old = z0 > 0 ? pow(z0, np1) : 0;
-      *work += s->dx * s->dy * K * (Z * zn - old) / np1;
-      const double zp = Z - K * zn / s->p.k_unload;
-      nd->z_p = zp > 0 ? zp : 0;
-    } else {
-      *work += s->dx * s->dy * K * (pow(Z, np1) - pow(z0, np1)) / np1;
-      nd->z_p = plastic(s, K, Z, NULL);
-    }
-    if (z0 == 0) s->tiles.touched++;
-    nd->z_max = Z;
-    if (nd->z_p > s->rut_max) s->rut_max = nd->z_p;
-  }
+  press(s, nd, K, Z, cur == NULL, work);
   if (rec) {
-    if (rec->nload == rec->load_cap) {
-      size_t cap = rec->load_cap ? 2 * rec->load_cap : 256;
-      sk_soil_load *l = realloc(rec->load, cap * sizeof *l);
-      if (!l) return SKOG_ENOMEM;
-      rec->load = l, rec->load_cap = cap;
-    }
+    if (reserve(rec, 1)) return SKOG_ENOMEM;
     rec->load[rec->nload++] = (sk_soil_load){i, j, Z};
   }
   return SKOG_OK;
 }
 
-static int by_along(const void *a, const void *b) {
-  double x = ((const sk_soil_point *)a)->along, y = ((const sk_soil_point *)b)->along;
-  return (x > y) - (x < y);
+/* Sorts the points by `along`, stably: they come nearly in order (the
+ * contact list runs round the disc), so insertion does it in one pass. */
+static void sort_along(sk_soil_point *p, int m) {
+  for (int k = 1; k < m; k++) {
+    sk_soil_point x = p[k];
+    int i = k;
+    for (; i > 0 && p[i - 1].along > x.along; i--) p[i] = p[i - 1];
+    p[i] = x;
+  }
 }
 
 /* The disc's sinkage at distance a along the heading: linear between
  * neighbouring elements (no farther apart than gap), the end element's
- * within hs of it, -1 elsewhere. hint (NULL: none, the reference) is
- * where the last call's search ended: the nodes of a row come in order
- * along the heading, so the search goes on from there when a lies beyond
- * that element (the elements before it cannot hold a then). */
-static double profile_at(const sk_soil_point *p, int m, double a, double hs, double gap,
-                         int *hint) {
+ * within hs of it, -1 elsewhere. *k (from 0 to m - 2) is where the last
+ * call found a (0: a scan from the start, the reference): the nodes of a
+ * row come in order along the heading, one way or the other, so the
+ * segment of a is a step or two from there. It is the first k with
+ * a <= p[k + 1].along whatever *k was: the same as the scan. */
+static inline double profile_at(const sk_soil_point *p, int m, double a, double hs, double gap,
+                                int *k) {
   if (a < p[0].along - hs || a > p[m - 1].along + hs) return -1;
   if (a <= p[0].along) return p[0].z;
-  int k0 = hint && *hint < m - 1 && a > p[*hint].along ? *hint : 0;
-  for (int k = k0; k + 1 < m; k++) {
-    if (hint) *hint = k;
-    if (a > p[k + 1].along) continue;
-    double span = p[k + 1].along - p[k].along;
-    if (span <= gap) return span > 0 ? p[k].z + (p[k + 1].z - p[k].z) * (a - p[k].along) / span : p[k].z;
-    if (a <= p[k].along + hs) return p[k].z;
-    if (a >= p[k + 1].along - hs) return p[k + 1].z;
-    return -1;
-  }
-  return p[m - 1].z;
+  if (m == 1) return p[0].z; /* a within hs beyond the only element */
+  int i = *k;
+  while (i > 0 && !(p[i].along < a)) i--;
+  while (i + 1 < m && a > p[i + 1].along) i++;
+  if (i + 1 == m) return p[m - 1].z;
+  *k = i;
+  double span = p[i + 1].along - p[i].along;
+  if (span <= gap) return span > 0 ? p[i].z + (p[i + 1].z - p[i].z) * (a - p[i].along) / span : p[i].z;
+  if (a <= p[i].along + hs) return p[i].z;
+  if (a >= p[i + 1].along - hs) return p[i + 1].z;
+  return -1;
 }
 
 int sk_soil_press_disc(skog_soil *s, sk_soil_record *rec, double K, sk_soil_point *pts, int m,
@@ -150,7 +172,7 @@ int sk_soil_press_disc(skog_soil *s, sk_soil_record *rec, double K, sk_soil_poin
     if (pts[k].z > pts[deepest].z) deepest = k;
   }
   const double dx_deep = pts[deepest].x, dy_deep = pts[deepest].y, z_deep = pts[deepest].z;
-  qsort(pts, (size_t)m, sizeof *pts, by_along);
+  sort_along(pts, m);
   lo -= hs, hi += hs;
   /* the strip's bounding box in node indices, clipped to the grid */
   double ex[4] = {lo * h[0] - hl * h[1], lo * h[0] + hl * h[1], hi * h[0] - hl * h[1],
@@ -168,18 +190,29 @@ int sk_soil_press_disc(skog_soil *s, sk_soil_record *rec, double K, sk_soil_poin
   const double gap = 6.0 * hs; /* three elements' arcs: not one contact patch */
   int inside = 0;
   sk_soil_cursor cursor = SK_SOIL_CURSOR_INIT, *cur = s->reference ? NULL : &cursor;
-  int hint = 0;
-  for (double v = v0; v <= v1; v++)
-    for (double u = u0; u <= u1; u++) {
-      double px = s->x0 + u * s->dx - cx, py = s->y0 + v * s->dy - cy;
-      double along = px * h[0] + py * h[1], across = -px * h[1] + py * h[0];
-      if (fabs(across) > hl) continue;
-      double Z = profile_at(pts, m, along, hs, gap, cur ? &hint : NULL);
-      if (!(Z > 0)) continue;
-      int rc = press_node(s, cur, rec, K, (size_t)u, (size_t)v, Z, work);
-      if (rc) return rc;
-      inside = 1;
+  int seg = 0;
+  if (u1 >= u0 && v1 >= v0) {
+    const size_t i0 = (size_t)u0, i1 = (size_t)u1, j0 = (size_t)v0, j1 = (size_t)v1;
+    /* every node of the box may be loaded: room for them all at once */
+    if (rec && reserve(rec, (i1 - i0 + 1) * (j1 - j0 + 1))) return SKOG_ENOMEM;
+    for (size_t j = j0; j <= j1; j++) {
+      const double py = s->y0 + (double)j * s->dy - cy;
+      double u = u0; /* i as a double, counted along (exact) */
+      for (size_t i = i0; i <= i1; i++, u++) {
+        const double px = s->x0 + u * s->dx - cx;
+        const double along = px * h[0] + py * h[1], across = -px * h[1] + py * h[0];
+        if (fabs(across) > hl) continue;
+        if (!cur) seg = 0;
+        const double Z = profile_at(pts, m, along, hs, gap, &seg);
+        if (!(Z > 0)) continue;
+        sk_soil_node *nd = cur ? sk_soil_cursor_node(cur, i, j) : NULL;
+        if (!nd && !(nd = sk_soil_tiles_get_at(&s->tiles, cur, i, j))) return SKOG_ENOMEM;
+        press(s, nd, K, Z, cur == NULL, work);
+        if (rec) rec->load[rec->nload++] = (sk_soil_load){i, j, Z};
+        inside = 1;
+      }
     }
+  }
   /* a grid coarser than the disc: its deepest element's nearest node */
   size_t i, j;
   if (!inside && sk_soil_nearest_node(s, dx_deep, dy_deep, &i, &j))

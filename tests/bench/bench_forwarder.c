@@ -164,10 +164,11 @@ int main(void) {
         nodes = g.nx * g.ny;
       skog_terrain_free(t);
       printf("  soil state after 3 s: %zu nodes touched, %zu bytes (%.1f per node touched); one "
-             "16-byte record per grid node up front: %zu bytes (%.1fx the state)\n",
+             "%zu-byte record per grid node up front: %zu bytes (%.1fx the state)\n",
              soft.soil.nodes_touched, soft.soil.state_bytes,
              soft.soil.nodes_touched ? (double)soft.soil.state_bytes / (double)soft.soil.nodes_touched : 0,
-             16 * nodes, soft.soil.state_bytes ? 16.0 * (double)nodes / (double)soft.soil.state_bytes : 0);
+             sizeof(sk_soil_node), sizeof(sk_soil_node) * nodes,
+             soft.soil.state_bytes ? (double)(sizeof(sk_soil_node) * nodes) / (double)soft.soil.state_bytes : 0);
     }
     bench_payload = 0, bench_soil = NULL;
   }

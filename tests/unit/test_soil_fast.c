@@ -67,7 +67,7 @@ static void compare_tile(void *user, const sk_soil_tile *t) {
     const sk_soil_node *a = &t->node[k];
     size_t i = t->ti * SK_SOIL_TILE + k % SK_SOIL_TILE, j = t->tj * SK_SOIL_TILE + k / SK_SOIL_TILE;
     const sk_soil_node *b = sk_soil_tiles_find(&c->other->tiles, i, j);
-    sk_soil_node zero = {0, 0};
+    sk_soil_node zero = {0};
     if (!b) b = &zero;
     if (a->z_max > 0) c->nodes++;
     if (memcmp(&a->z_max, &b->z_max, sizeof a->z_max) || memcmp(&a->z_p, &b->z_p, sizeof a->z_p))

@@ -123,7 +123,8 @@ static void never_below_the_depth(void **state) {
 }
 
 /* A 4 M-node grid: a 10 m strip 0.6 m wide touches ~ 15 k nodes; the state
- * stays within a few tiles' rounding of those, far from 16 bytes x 4 M. */
+ * stays within a few tiles' rounding of those, far from a node's bytes
+ * (24) x 4 M. */
 static void memory_follows_the_nodes_touched(void **state) {
   (void)state;
   fixture f;
@@ -138,8 +139,9 @@ static void memory_follows_the_nodes_touched(void **state) {
                 st.nodes_touched, st.state_bytes, 2001 * 2001);
   assert_true(st.nodes_touched > 14000 && st.nodes_touched < 16500);
   /* tiles of 16 x 16 nodes over a 31-node-wide strip: at most 3 tile rows
-   * of 48 nodes cover 31, so < 2 x 16 bytes per node touched, plus the index */
-  assert_true(st.state_bytes < 40 * st.nodes_touched);
+   * of 48 nodes cover 31, so < 2 nodes' bytes per node touched, plus the
+   * index (8 bytes a node at most) */
+  assert_true(st.state_bytes < (2 * sizeof(sk_soil_node) + 8) * st.nodes_touched);
   skog_soil_reset(f.s);
   skog_soil_stats_get(f.s, &st);
   assert_true(st.nodes_touched == 0 && st.state_bytes == 0);
