@@ -47,13 +47,14 @@ double sk_soil_pressure(const sk_soil_law *s, double Z, double *dsigma) {
   return sigma;
 }
 
-/* A * integral of sigma from 0 to Z: the soil's share of the energy. */
-static double soil_energy(const sk_soil_law *s, double Z) {
+/* A * integral of sigma from 0 to Z: the soil's share of the energy, with
+ * sigma = sk_soil_pressure(s, Z): on the virgin curve K Z^(n+1) is Z sigma
+ * and K z_max^(n+1) is z_max p_max, so no power is taken. */
+static double soil_energy(const sk_soil_law *s, double Z, double sigma) {
   if (!(Z > s->z_p)) return 0;
-  const double np1 = s->n + 1;
   if (Z < s->z_max) return s->area * 0.5 * s->k_u * (Z - s->z_p) * (Z - s->z_p);
   double reload = 0.5 * s->k_u * (s->z_max - s->z_p) * (s->z_max - s->z_p);
-  return s->area * (reload + s->K * (pow(Z, np1) - pow(s->z_max, np1)) / np1);
+  return s->area * (reload + (Z * sigma - s->z_max * s->p_max) / (s->n + 1));
 }
 
 static inline double spring(double k1, double k2, double d) { return k1 * d + k2 * d * fabs(d); }
@@ -72,7 +73,9 @@ static inline double residual(const sk_ring_problem *pb, const double *d, int i)
   return r;
 }
 
-static double energy(const sk_ring_problem *pb, const double *d) {
+/* The ring's elastic energy (springs and neighbours, a chain's tails too);
+ * the soil's is summed apart, in the order residuals() sums it. */
+static double elastic_energy(const sk_ring_problem *pb, const double *d) {
   const int n = pb->n;
   double e = 0;
   for (int i = 0; i < n; i++) {
@@ -82,12 +85,23 @@ static double energy(const sk_ring_problem *pb, const double *d) {
       double diff = d[i == n - 1 ? 0 : i + 1] - d[i];
       e += 0.5 * pb->k * diff * diff;
     }
-    if (pb->soil && pb->soil[i]) e += soil_energy(pb->soil[i], pb->g[i] - d[i]);
   }
   /* A chain's tails: a linear free stretch from an end at d holds
    * k (1 - rho) d^2 / 2 (its gradient is the ghost neighbour's pull). */
   if (pb->chain) e += 0.5 * pb->k * (1 - pb->rho) * (d[0] * d[0] + d[n - 1] * d[n - 1]);
   return e;
+}
+
+/* E(d): what residuals() gives in *energy, to the bit. */
+static double energy(const sk_ring_problem *pb, const double *d) {
+  double e = elastic_energy(pb, d), es = 0;
+  if (pb->soil)
+    for (int i = 0; i < pb->n; i++)
+      if (pb->soil[i]) {
+        double ds, Z = pb->g[i] - d[i];
+        es += soil_energy(pb->soil[i], Z, sk_soil_pressure(pb->soil[i], Z, &ds));
+      }
+  return e + es;
 }
 
 /* The Thomas algorithm along len rows of the ring from row `start` on
@@ -186,9 +200,10 @@ static void linear_solve(const sk_ring_problem *pb, const double *b, const unsig
 /* Every element's residual into rhs (negated, the Newton right side; the
  * linear solves zero the pinned rows, whose residuals the active-set
  * update reads first) and the Jacobian's diagonal into diag (1 on pinned
- * rows). Returns the largest |residual| of a free element. */
+ * rows). Returns the largest |residual| of a free element. On soil also
+ * E(d) into *e (from the pressures found here: energy() to the bit). */
 static double residuals(const sk_ring_problem *pb, const double *d, const unsigned char *pinned,
-                        double *rhs, double *diag) {
+                        double *rhs, double *diag, double *e) {
   const int n = pb->n;
   const double k1 = pb->k1, k2 = pb->k2, k = pb->k;
   /* The neighbours beyond the ends: the ring's own, or a chain's tails. */
@@ -212,14 +227,18 @@ static double residuals(const sk_ring_problem *pb, const double *d, const unsign
   if (pb->soil) {
     /* The soil's push (§16), and on free elements its slope. */
     worst = 0;
+    double es = 0;
     for (int i = 0; i < n; i++) {
       if (pb->soil[i]) {
-        double ds;
-        rhs[i] += pb->soil[i]->area * sk_soil_pressure(pb->soil[i], pb->g[i] - d[i], &ds);
+        double ds, Z = pb->g[i] - d[i];
+        const double sigma = sk_soil_pressure(pb->soil[i], Z, &ds);
+        rhs[i] += pb->soil[i]->area * sigma;
         if (!pinned[i]) diag[i] += pb->soil[i]->area * ds;
+        es += soil_energy(pb->soil[i], Z, sigma);
       }
       if (!pinned[i]) worst = fabs(rhs[i]) > worst ? fabs(rhs[i]) : worst;
     }
+    *e = elastic_energy(pb, d) + es;
   }
   return worst;
 }
@@ -236,23 +255,29 @@ static int newton(const sk_ring_problem *pb, double *d, const unsigned char *pin
   const int n = pb->n;
   double *rhs = work, *diag = work + n, *trial = work + 2 * n, *scratch = work + 3 * n;
   double *rhs_t = work + 6 * n, *diag_t = work + 7 * n;
-  double worst = residuals(pb, d, pinned, rhs, diag);
+  double e = 0, e_t = 0; /* on soil, E(d) and E(trial) */
+  double worst = residuals(pb, d, pinned, rhs, diag, &e);
   int steps = 0;
   while (worst > tol) {
     if (steps == budget) return -1;
     steps++;
     linear_solve(pb, diag, pinned, rhs, scratch);
     for (int i = 0; i < n; i++) trial[i] = d[i] + rhs[i];
-    double worst_t = residuals(pb, trial, pinned, rhs_t, diag_t);
-    double e0 = energy(pb, d);
-    double slack = 64 * DBL_EPSILON * (fabs(e0) + 1e-300) * n;
+    double worst_t = residuals(pb, trial, pinned, rhs_t, diag_t, &e_t);
     /* On soil the law has kinks (lifted off below z_p, the reloading line,
      * the virgin curve): a full step that lowers the largest residual may
      * still raise the energy, and then the next step's halving can land
      * exactly where this one started, a cycle of two points for ever (an
      * element on the virgin curve and lifted off its rebounded surface,
      * sandy loam under a laden forwarder). There the energy must fall too. */
-    if ((!(worst_t < worst) && !(worst_t <= tol)) || (pb->soil && energy(pb, trial) > e0 + slack)) {
+    int backtrack = !(worst_t < worst) && !(worst_t <= tol);
+    double e0 = 0, slack = 0;
+    if (backtrack || pb->soil) {
+      e0 = pb->soil ? e : energy(pb, d);
+      slack = 64 * DBL_EPSILON * (fabs(e0) + 1e-300) * n;
+      if (pb->soil && e_t > e0 + slack) backtrack = 1;
+    }
+    if (backtrack) {
       /* Backtrack on the energy, which a Newton step of a convex problem
        * lowers when short enough; near the answer its fall is below its
        * rounding, which is allowed. */
@@ -262,12 +287,13 @@ static int newton(const sk_ring_problem *pb, double *d, const unsigned char *pin
         for (int i = 0; i < n; i++) trial[i] = d[i] + t * rhs[i];
         if (energy(pb, trial) <= e0 + slack) break;
       }
-      worst_t = residuals(pb, trial, pinned, rhs_t, diag_t);
+      worst_t = residuals(pb, trial, pinned, rhs_t, diag_t, &e_t);
     }
     memcpy(d, trial, (size_t)n * sizeof *d);
     memcpy(rhs, rhs_t, (size_t)n * sizeof *rhs);
     memcpy(diag, diag_t, (size_t)n * sizeof *diag);
     worst = worst_t;
+    e = e_t;
   }
   *worst_out = worst;
   return steps;
