@@ -395,8 +395,12 @@ double sk_ring_decay(double k1, double k) {
 
 /* The smallest arc of the ring that holds every constrained element:
  * the complement of the longest cyclic run without one. Its first element
- * in *start, its length returned (0: none constrained); the largest
- * |bound| over it in *bound. */
+ * in *start, its length returned (0: none constrained); in *bound the
+ * largest g_i over it, which no deflection exceeds: an element the ground
+ * pushes sits at d_i = g_i (rigid), or short of it (a soil pushes only
+ * while Z = g_i - d_i > z_p >= 0, and its firm base holds d_i at
+ * g_i - D), and a free one, pushed by nobody, deflects less than its
+ * neighbours (the ring's maximum principle). */
 static int constrained_arc(const sk_ring_problem *pb, int *start, double *bound) {
   const int n = pb->n;
   int first = -1, prev = -1, longest = -1, after = 0;
@@ -404,9 +408,8 @@ static int constrained_arc(const sk_ring_problem *pb, int *start, double *bound)
   for (int i = 0; i < n; i++) {
     const double g = pb->g[i];
     if (!(g > -INFINITY)) continue;
-    const double lb = fabs(pb->soil && pb->soil[i] ? g - pb->soil[i]->depth : g), a = fabs(g);
+    const double a = fabs(g);
     b = a > b ? a : b;
-    b = lb > b ? lb : b;
     if (first < 0)
       first = i;
     else if (i - prev - 1 > longest)

@@ -6,7 +6,9 @@
  *   time before;
  * - determinism: the same passes twice give bit-identical rut grids, and
  *   eight tyres stepped in their fixed order on one soil give the same
- *   soil whether or not other threads step other tyres meanwhile. */
+ *   soil whether or not other threads step other tyres meanwhile;
+ * - the ring's window on soil holds the contact, not the whole ring, and
+ *   gives what the whole ring gives (the reference path). */
 #include <pthread.h>
 #include <unistd.h>
 
@@ -193,12 +195,47 @@ static void eight_tyres_ignore_other_threads(void **state) {
   free(busy);
 }
 
+/* Rolled 1 m at LOAD on the forest soil, fast path and reference path (every
+ * element searched, the whole ring solved) side by side on soils of their
+ * own: the window solves fewer than half the elements of a disc (its
+ * margin is sized by the largest g_i, which bounds every deflection; by
+ * the soil's depth D = 0.4 m it was the whole ring, 72 of 72), and the
+ * forces agree to what the window's tolerance allows: every step's fz
+ * within 1e-6 of the load. */
+static void window_on_soil(void **state) {
+  (void)state;
+  skog_terrain *base = strip();
+  skog_soil *s[2] = {soil_over(base, "forest_till_assumed.soil"),
+                     soil_over(base, "forest_till_assumed.soil")};
+  skog_tyre *t[2] = {tyre_file("tyres/forestry_600_55_26.5_100kPa.tir"),
+                     tyre_file("tyres/forestry_600_55_26.5_100kPa.tir")};
+  sk_tyre_set_path(t[1], SK_TYRE_PATH_REFERENCE);
+  quarter_car q[2];
+  for (int k = 0; k < 2; k++) q[k] = qc_start_pressed(t[k], s[k], LOAD, 1.0, 0.0);
+  const sk_ring_stats st0 = t[0]->ring_stats;
+  double worst = 0;
+  for (double x = 0.01; x <= 1.0 + 1e-9; x += 0.01) {
+    double fz[2];
+    for (int k = 0; k < 2; k++) fz[k] = qc_run(&q[k], t[k], s[k], x, 1e-3);
+    worst = fmax(worst, fabs(fz[0] - fz[1]) / LOAD);
+  }
+  const sk_ring_stats *st = &t[0]->ring_stats;
+  const double per_solve = (double)(st->elements - st0.elements) / (double)(st->solves - st0.solves);
+  print_message("window on soil: %.1f of %d elements a disc solve; fz against the whole ring: %.2g of "
+                "the load at worst (10 ms means)\n", per_solve, t[0]->ne, worst);
+  assert_true(per_solve < 0.5 * t[0]->ne);
+  assert_true(worst < 1e-6);
+  for (int k = 0; k < 2; k++) skog_tyre_free(t[k]), skog_soil_free(s[k]);
+  skog_terrain_free(base);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(low_pressure_sinks_less),
       cmocka_unit_test(passes_add_less_each_time),
       cmocka_unit_test(same_run_same_rut),
       cmocka_unit_test(eight_tyres_ignore_other_threads),
+      cmocka_unit_test(window_on_soil),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
