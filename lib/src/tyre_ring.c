@@ -446,16 +446,28 @@ int sk_ring_solve_window(const sk_ring_problem *pb, double tol_window, double *d
   int start = 0;
   double bound = 0;
   const int span = constrained_arc(pb, &start, &bound);
-  /* Tails at least this long: rho^L below 2^-60, so that the two tails
-   * meeting behind the tyre do not see each other. */
   const double log_rho = rho > 0 && rho < 1 ? log(rho) : -INFINITY;
-  const int tail_min = rho > 0 ? (int)ceil(-60 * 0.69314718055994531 / log_rho) : 1;
-  if (span == 0 || !(rho < 1) || span + tail_min > n) return sk_ring_solve(pb, d, p, pinned, work, st);
   /* Beyond an end at e the tail is linear to k2 rho^2 e^2 (its first
    * element's residual): the end may be at most e_max. No free deflection
    * exceeds the largest bound, and it falls by rho an element past the
    * arc: the margin that reaches e_max, checked after the solve. */
   const double e_max = pb->k2 > 0 && rho > 0 ? sqrt(tol_window / pb->k2) / rho : INFINITY;
+  /* Round the back, the two tails (L = n - w elements) meet: the
+   * neighbour each end's solve takes as rho e is off by the other end's
+   * e rho^L, a force k e rho^L. With k2 > 0 the window is good to
+   * tol_window anyway, so L need only bring that force to a quarter of it
+   * for the largest end the margin admits (checked again with the ends
+   * found). A linear ring's window is exact: its tails are kept apart to
+   * rounding, rho^L below 2^-60. */
+  const double tail_force = pb->k * e_max, tail_tol = 0.25 * tol_window;
+  int tail_min = 1;
+  if (rho > 0 && log_rho > -INFINITY) {
+    if (pb->k2 > 0)
+      tail_min = tail_force > tail_tol ? (int)ceil(log(tail_tol / tail_force) / log_rho) : 1;
+    else
+      tail_min = (int)ceil(-60 * 0.69314718055994531 / log_rho);
+  }
+  if (span == 0 || !(rho < 1) || span + tail_min > n) return sk_ring_solve(pb, d, p, pinned, work, st);
   int margin = bound > e_max ? (int)ceil(log(e_max / bound) / log_rho) : 0;
   double *gw = work + 9 * n, *dw = work + 10 * n, *pw = work + 11 * n;
   sk_ring_problem sub = *pb;
@@ -474,7 +486,12 @@ int sk_ring_solve_window(const sk_ring_problem *pb, double tol_window, double *d
     int rc = sk_ring_solve(&sub, dw, pw, wpinned, work, st);
     if (rc != SKOG_OK) return rc;
     const double e = fmax(fabs(dw[0]), fabs(dw[w - 1]));
-    if (pb->k2 * rho * rho * e * e <= tol_window) break;
+    if (pb->k2 * rho * rho * e * e <= tol_window) {
+      /* the tails' meeting, with the ends found */
+      if (pb->k2 > 0 && pb->k * e * exp((double)(n - w) * log_rho) > tail_tol)
+        return sk_ring_solve(pb, d, p, pinned, work, st);
+      break;
+    }
     margin += margin / 2 + 2; /* the guess was short (rare): wider */
   }
   ring_copy(d, dw, sizeof *dw, n, first, w, 1);
