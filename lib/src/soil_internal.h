@@ -54,6 +54,15 @@ static inline sk_soil_node *sk_soil_cursor_node(const sk_soil_cursor *c, size_t 
   return NULL;
 }
 
+/* sk_soil_tiles_find_at's quick case, inline: 1 with *node (NULL: that
+ * tile does not exist) if the cursor knows the tile of (i, j), else 0. */
+static inline int sk_soil_cursor_find(const sk_soil_cursor *c, size_t i, size_t j,
+                                      const sk_soil_node **node) {
+  if (!(c->valid && c->ti == i / SK_SOIL_TILE && c->tj == j / SK_SOIL_TILE)) return 0;
+  *node = c->tile ? &c->tile->node[(j % SK_SOIL_TILE) * SK_SOIL_TILE + i % SK_SOIL_TILE] : NULL;
+  return 1;
+}
+
 /* The node (i, j), or NULL if never touched. */
 const sk_soil_node *sk_soil_tiles_find(const sk_soil_tiles *s, size_t i, size_t j);
 /* The node (i, j), its tile allocated on first touch; NULL when out of memory. */

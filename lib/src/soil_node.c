@@ -45,12 +45,19 @@ int sk_soil_law_at_cursor(const skog_soil *s, sk_soil_cursor *cur, double x, dou
   *k_u = s->p.k_unload;
   double u = (x - s->x0) / s->dx, v = (y - s->y0) / s->dy;
   if (!(u >= -0.5 && v >= -0.5 && u < (double)s->nx - 0.5 && v < (double)s->ny - 0.5)) return 0;
-  double fu = floor(u), fv = floor(v), zm = 0;
+  /* The four nodes round (u, v), in integers (u, v >= -0.5: i0, j0 >= -1),
+   * and their weights, as the bilinear sample has them. */
+  const double fu = floor(u), fv = floor(v), au = u - fu, av = v - fv;
+  const double wu[2] = {1 - au, au}, wv[2] = {1 - av, av};
+  const long i0 = (long)fu, j0 = (long)fv, imax = (long)s->nx - 1, jmax = (long)s->ny - 1;
+  double zm = 0;
   for (int c = 0; c < 4; c++) {
-    double iu = fu + (c & 1), iv = fv + (c >> 1);
-    double w = ((c & 1) ? u - fu : 1 - (u - fu)) * ((c >> 1) ? v - fv : 1 - (v - fv));
-    if (w == 0 || iu < 0 || iv < 0 || iu > (double)s->nx - 1 || iv > (double)s->ny - 1) continue;
-    const sk_soil_node *nd = sk_soil_tiles_find_at(&s->tiles, cur, (size_t)iu, (size_t)iv);
+    const long iu = i0 + (c & 1), iv = j0 + (c >> 1);
+    const double w = wu[c & 1] * wv[c >> 1];
+    if (w == 0 || iu < 0 || iv < 0 || iu > imax || iv > jmax) continue;
+    const sk_soil_node *nd;
+    if (!cur || !sk_soil_cursor_find(cur, (size_t)iu, (size_t)iv, &nd))
+      nd = sk_soil_tiles_find_at(&s->tiles, cur, (size_t)iu, (size_t)iv);
     if (nd) zm += w * nd->z_max;
   }
   if (zm < SK_SOIL_TOE) {
