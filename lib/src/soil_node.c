@@ -148,11 +148,10 @@ static void sort_along(sk_soil_point *p, int m) {
  * row come in order along the heading, one way or the other, so the
  * segment of a is a step or two from there. It is the first k with
  * a <= p[k + 1].along whatever *k was: the same as the scan. */
-static inline double profile_at(const sk_soil_point *p, int m, double a, double hs, double gap,
-                                int *k) {
-  if (a < p[0].along - hs || a > p[m - 1].along + hs) return -1;
-  if (a <= p[0].along) return p[0].z;
-  if (m == 1) return p[0].z; /* a within hs beyond the only element */
+static inline double profile_at(const sk_soil_point *p, int m, double a, double lo, double hi,
+                                double hs, double gap, int *k) {
+  if (a < lo || a > hi) return -1; /* lo = p[0].along - hs, hi = p[m - 1].along + hs */
+  if (a <= p[0].along || m == 1) return p[0].z; /* m = 1: a within hs beyond it */
   int i = *k;
   while (i > 0 && !(p[i].along < a)) i--;
   while (i + 1 < m && a > p[i + 1].along) i++;
@@ -210,7 +209,7 @@ int sk_soil_press_disc(skog_soil *s, sk_soil_record *rec, double K, sk_soil_poin
         const double along = px * h[0] + py * h[1], across = -px * h[1] + py * h[0];
         if (fabs(across) > hl) continue;
         if (!cur) seg = 0;
-        const double Z = profile_at(pts, m, along, hs, gap, &seg);
+        const double Z = profile_at(pts, m, along, lo, hi, hs, gap, &seg);
         if (!(Z > 0)) continue;
         sk_soil_node *nd = cur ? sk_soil_cursor_node(cur, i, j) : NULL;
         if (!nd && !(nd = sk_soil_tiles_get_at(&s->tiles, cur, i, j))) return SKOG_ENOMEM;
