@@ -201,23 +201,35 @@ int sk_soil_press_disc(skog_soil *s, sk_soil_record *rec, double K, sk_soil_poin
     const size_t i0 = (size_t)u0, i1 = (size_t)u1, j0 = (size_t)v0, j1 = (size_t)v1;
     /* every node of the box may be loaded: room for them all at once */
     if (rec && reserve(rec, (i1 - i0 + 1) * (j1 - j0 + 1))) return SKOG_ENOMEM;
-    for (size_t j = j0; j <= j1; j++) {
+    /* In locals: the stores below (nodes, loads, the work) are doubles
+     * too, and would have the compiler read these again at every node. */
+    const double x0 = s->x0, dx = s->dx, h0 = h[0], h1 = h[1];
+    sk_soil_load *load = rec ? rec->load + rec->nload : NULL, *const load0 = load;
+    double w = *work;
+    int rc = SKOG_OK;
+    for (size_t j = j0; j <= j1 && rc == SKOG_OK; j++) {
       const double py = s->y0 + (double)j * s->dy - cy;
       double u = u0; /* i as a double, counted along (exact) */
       for (size_t i = i0; i <= i1; i++, u++) {
-        const double px = s->x0 + u * s->dx - cx;
-        const double along = px * h[0] + py * h[1], across = -px * h[1] + py * h[0];
+        const double px = x0 + u * dx - cx;
+        const double along = px * h0 + py * h1, across = -px * h1 + py * h0;
         if (fabs(across) > hl) continue;
         if (!cur) seg = 0;
         const double Z = profile_at(pts, m, along, lo, hi, hs, gap, &seg);
         if (!(Z > 0)) continue;
         sk_soil_node *nd = cur ? sk_soil_cursor_node(cur, i, j) : NULL;
-        if (!nd && !(nd = sk_soil_tiles_get_at(&s->tiles, cur, i, j))) return SKOG_ENOMEM;
-        press(s, nd, K, Z, cur == NULL, work);
-        if (rec) rec->load[rec->nload++] = (sk_soil_load){i, j, Z};
+        if (!nd && !(nd = sk_soil_tiles_get_at(&s->tiles, cur, i, j))) {
+          rc = SKOG_ENOMEM;
+          break;
+        }
+        press(s, nd, K, Z, cur == NULL, &w);
+        if (load) *load++ = (sk_soil_load){i, j, Z};
         inside = 1;
       }
     }
+    if (rec) rec->nload += (size_t)(load - load0);
+    *work = w;
+    if (rc != SKOG_OK) return rc;
   }
   /* a grid coarser than the disc: its deepest element's nearest node */
   size_t i, j;
