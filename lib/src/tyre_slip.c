@@ -104,11 +104,12 @@ static void ground_tangents(const sk_wheel_frame *f, const double n[3], double t
 /* The shear of an element on soil (§16): Mohr-Coulomb's limit A_e c +
  * N tan(phi), mobilised by the shear displacement j = x |(s, tan alpha)|
  * as 1 - exp(-j/K) (Janosi-Hanamoto), x the element's distance behind the
- * leading edge, along the slip's direction as the friction cake's. */
-static void soil_shear(const sk_contact *c, double x, double s, double alpha, double *gx,
-                       double *gy) {
+ * leading edge, along the slip's direction as the friction cake's. The
+ * disc's ta = tan(alpha) and slip = |(s, ta)| are the caller's, once a
+ * disc. */
+static void soil_shear(const sk_contact *c, double x, double s, double ta, double slip,
+                       double *gx, double *gy) {
   const sk_soil_law *l = &c->law;
-  double ta = tan(alpha), slip = hypot(s, ta);
   *gx = *gy = 0;
   if (!(slip > 0)) return;
   double limit = l->area * l->cohesion + c->N * l->tan_phi;
@@ -207,6 +208,7 @@ void sk_ring_friction(skog_tyre *t, const sk_wheel_frame *f, double dt) {
       double x = dot3(cs[k].q, tx);
       if (k == 0 || (forward ? x > lead : x < lead)) lead = x;
     }
+    const double soil_ta = tan(alpha), soil_slip = hypot(s, soil_ta);
     /* Each element's friction lies in its own tangent plane (§6). */
     const double mu_scale = t->p.mu_scale;
     double etx[3], ety[3];
@@ -217,7 +219,7 @@ void sk_ring_friction(skog_tyre *t, const sk_wheel_frame *f, double dt) {
       if (k == 0 || memcmp(c->n, cs[k - 1].n, sizeof c->n) != 0) ground_tangents(f, c->n, etx, ety);
       if (c->soil) {
         double gx, gy;
-        soil_shear(c, fabs(lead - dot3(c->q, tx)), s, alpha, &gx, &gy);
+        soil_shear(c, fabs(lead - dot3(c->q, tx)), s, soil_ta, soil_slip, &gx, &gy);
         for (int m = 0; m < 3; m++) c->f[m] += gx * etx[m] + gy * ety[m];
         continue;
       }
