@@ -39,7 +39,7 @@ machine corner -e 's/^max_wheel_torque = [^ ]*/max_wheel_torque = 100000/' \
 expect 0 run --machine "$tmp/machines/corner.machine"
 
 # radial damping: the option, a tyre file, and the bound itself
-expect 1 run --machine "$m" --tyre-set C_RADIAL=5.01e5
+expect 2 run --machine "$m" --tyre-set C_RADIAL=5.01e5 # a usage error: the option's value
 grep -qF -- "--tyre-set: C_RADIAL: 501000 is out of range: must be [0, 500000] N s/m" "$tmp/err" ||
   fail "--tyre-set: $(cat "$tmp/err")"
 sed 's/^C_RADIAL .*/C_RADIAL      = 5.01e5/' "$top/tyres/forestry_600_55_26.5_100kPa.tir" >"$tmp/tyres-c.tir"

@@ -155,6 +155,15 @@ static void opt_tyre_set(cli *c, const char *a, const char *v) {
   memcpy(cfg->tyre_key[k], v, (size_t)(eq - v));
   cfg->tyre_key[k][eq - v] = '\0';
   cfg->tyre_value[k] = number(a, eq + 1);
+  /* An unknown key or a value outside the key's range is a usage error:
+   * tried on the default tyre here, before any file is read (a value that
+   * clashes only with a tyre file's others fails with that file, later). */
+  skog_tyre_params *probe = NULL;
+  skog_error err;
+  if (skog_tyre_params_default(&probe, &err)) die(1, "%s", err.message);
+  int rc = skog_tyre_params_set(probe, cfg->tyre_key[k], cfg->tyre_value[k], &err);
+  skog_tyre_params_free(probe);
+  if (rc) die(2, "--tyre-set: %s", err.message);
 }
 
 /* Each option's row says what it takes and where it goes, as the machine
