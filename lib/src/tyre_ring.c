@@ -508,10 +508,12 @@ int sk_ring_solve_window(const sk_ring_problem *pb, double tol_window, double *d
   for (; m < tail; m++) gw[m] = 0;
   for (m = tail - 1; m >= 0 && fabs(va) >= 1e-290; m--) gw[m] += va *= rho;
   ring_copy(d, gw, sizeof *gw, n, from, tail, 1);
-  for (m = 0; m < tail; m++) pw[m] = 0;
-  ring_copy(p, pw, sizeof *pw, n, from, tail, 1);
-  memset(wpinned, 0, (size_t)tail);
-  ring_copy(pinned, wpinned, sizeof *wpinned, n, from, tail, 1);
+  /* nothing pushes on the tails, nothing pins them: zeros in place */
+  const int first_piece = tail < n - from ? tail : n - from;
+  memset(p + from, 0, (size_t)first_piece * sizeof *p);
+  memset(p, 0, (size_t)(tail - first_piece) * sizeof *p);
+  memset(pinned + from, 0, (size_t)first_piece);
+  memset(pinned, 0, (size_t)(tail - first_piece));
   return SKOG_OK;
 }
 
