@@ -456,9 +456,9 @@ int sk_ring_solve_window(const sk_ring_problem *pb, double tol_window, double *d
    * neighbour each end's solve takes as rho e is off by the other end's
    * e rho^L, a force k e rho^L. With k2 > 0 the window is good to
    * tol_window anyway, so L need only bring that force to a quarter of it
-   * for the largest end the margin admits (checked again with the ends
-   * found). A linear ring's window is exact: its tails are kept apart to
-   * rounding, rho^L below 2^-60. */
+   * for the largest end the check after the solve admits, e_max. A linear
+   * ring's window is exact: its tails are kept apart to rounding, rho^L
+   * below 2^-60. */
   const double tail_force = pb->k * e_max, tail_tol = 0.25 * tol_window;
   int tail_min = 1;
   if (rho > 0 && log_rho > -INFINITY) {
@@ -486,12 +486,9 @@ int sk_ring_solve_window(const sk_ring_problem *pb, double tol_window, double *d
     int rc = sk_ring_solve(&sub, dw, pw, wpinned, work, st);
     if (rc != SKOG_OK) return rc;
     const double e = fmax(fabs(dw[0]), fabs(dw[w - 1]));
-    if (pb->k2 * rho * rho * e * e <= tol_window) {
-      /* the tails' meeting, with the ends found */
-      if (pb->k2 > 0 && pb->k * e * exp((double)(n - w) * log_rho) > tail_tol)
-        return sk_ring_solve(pb, d, p, pinned, work, st);
-      break;
-    }
+    /* e <= e_max here, and L >= tail_min: the tails' meeting is within
+     * tail_tol too */
+    if (pb->k2 * rho * rho * e * e <= tol_window) break;
     margin += margin / 2 + 2; /* the guess was short (rare): wider */
   }
   ring_copy(d, dw, sizeof *dw, n, first, w, 1);
