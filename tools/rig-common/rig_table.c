@@ -5,13 +5,13 @@
 #include "rig_table.h"
 
 #include <ctype.h>
-#include <errno.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "tir_text.h"
 #include "tool_error.h"
 #include "tool_number.h"
 
@@ -365,35 +365,13 @@ int rig_table_load(const char *path, rig_table **out, skog_error *err) {
   tool_clear_error(err);
   if (!out || !path) return tool_fail(err, SKOG_EINVAL, "rig_table_load: NULL argument");
   *out = NULL;
-  FILE *f = fopen(path, "rb");
-  if (!f) return tool_fail(err, SKOG_EIO, "%s: cannot open: %s", path, strerror(errno));
-  size_t cap = 1 << 16, n = 0;
-  char *buf = malloc(cap);
-  int rc = buf ? SKOG_OK : tool_fail(err, SKOG_ENOMEM, "%s: out of memory", path);
-  while (rc == SKOG_OK) {
-    if (n == cap) {
-      if (cap > RIG_TABLE_MAX_BYTES) {
-        rc = tool_fail(err, SKOG_EFORMAT, "%s: larger than %u MiB: not a measured table", path,
-                      RIG_TABLE_MAX_BYTES >> 20);
-        break;
-      }
-      char *g = realloc(buf, cap * 2);
-      if (!g) {
-        rc = tool_fail(err, SKOG_ENOMEM, "%s: out of memory", path);
-        break;
-      }
-      buf = g, cap *= 2;
-    }
-    size_t got = fread(buf + n, 1, cap - n, f);
-    n += got;
-    if (got == 0) {
-      if (ferror(f)) rc = tool_fail(err, SKOG_EIO, "%s: cannot read: %s", path, strerror(errno));
-      break;
-    }
-  }
-  fclose(f);
-  if (rc == SKOG_OK) rc = rig_table_parse(buf, n, path, out, err);
-  free(buf);
+  /* Read up to twice the table's limit, so that a file just over it gets
+   * the parser's message, which says the limit. */
+  char *text = NULL;
+  size_t n = 0;
+  int rc = sk_tir_read_file(path, 2 * (size_t)RIG_TABLE_MAX_BYTES, "measured table", &text, &n, err);
+  if (rc == SKOG_OK) rc = rig_table_parse(text, n, path, out, err);
+  free(text);
   return rc;
 }
 
