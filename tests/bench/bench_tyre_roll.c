@@ -20,51 +20,17 @@
 #include <time.h>
 
 #include "skog/skog.h"
-
-static double uniform(unsigned long *state) {
-  *state = *state * 6364136223846793005UL + 1442695040888963407UL;
-  return (double)(*state >> 11) / 9007199254740992.0;
-}
-
-/* A 24 m x 4 m grid at 2 cm with paraboloid stones 2-8 cm high (none when
- * flat), bicubic unless bilinear is asked for. */
-static skog_terrain *stony_grid(int flat, int bilinear) {
-  const size_t nx = 1201, ny = 201;
-  const double dx = 0.02;
-  double *z = calloc(nx * ny, sizeof *z);
-  if (!z) return NULL;
-  unsigned long seed = 12345;
-  const int stones = flat ? 0 : 6 * 24 * 4;
-  for (int k = 0; k < stones; k++) {
-    double cx = 24 * uniform(&seed), cy = 4 * uniform(&seed);
-    double R = 0.05 + 0.10 * uniform(&seed), H = 0.02 + 0.06 * uniform(&seed);
-    long i0 = (long)((cx - R) / dx), i1 = (long)((cx + R) / dx) + 1;
-    long j0 = (long)((cy - R) / dx), j1 = (long)((cy + R) / dx) + 1;
-    for (long j = j0 < 0 ? 0 : j0; j <= j1 && j < (long)ny; j++)
-      for (long i = i0 < 0 ? 0 : i0; i <= i1 && i < (long)nx; i++) {
-        double x = (double)i * dx - cx, y = (double)j * dx - cy, rr = (x * x + y * y) / (R * R);
-        size_t n = (size_t)j * nx + (size_t)i;
-        if (rr < 1 && H * (1 - rr) > z[n]) z[n] = H * (1 - rr);
-      }
-  }
-  skog_grid_desc d = SKOG_GRID_DESC_INIT;
-  d.nx = nx, d.ny = ny, d.dx = dx, d.dy = dx, d.z = z;
-  skog_terrain *t = NULL;
-  skog_error err;
-  if (skog_terrain_create_grid(&d, &t, &err) != SKOG_OK) fprintf(stderr, "%s\n", err.message);
-  free(z);
-  if (t && bilinear) skog_terrain_set_interpolation(t, SKOG_INTERP_BILINEAR);
-  return t;
-}
+#include "stony_grid.h"
 
 static skog_terrain *ground_named(const char *name) {
   skog_terrain *t = NULL;
   skog_error err;
   if (!strcmp(name, "plane")) skog_terrain_create_plane(0, 0, 0, 0.8, &t, &err);
   else if (!strcmp(name, "slope")) skog_terrain_create_plane(0.01, 0.1, -0.05, 0.8, &t, &err);
-  else if (!strcmp(name, "flat")) t = stony_grid(1, 0);
-  else if (!strcmp(name, "stony")) t = stony_grid(0, 0);
-  else if (!strcmp(name, "bilinear")) t = stony_grid(0, 1);
+  else if (!strcmp(name, "flat")) t = stony_grid(1);
+  else if (!strcmp(name, "stony")) t = stony_grid(0);
+  else if (!strcmp(name, "bilinear") && (t = stony_grid(0)))
+    skog_terrain_set_interpolation(t, SKOG_INTERP_BILINEAR);
   return t;
 }
 
