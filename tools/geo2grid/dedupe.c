@@ -16,6 +16,12 @@ static uint64_t mix(int64_t a, int64_t b) {
   return h ^ (h >> 29);
 }
 
+#define AHEAD 16
+
+static size_t slot_of(const g2g_point *p, double tol, size_t cap) {
+  return (size_t)mix((int64_t)floor(p->x / tol), (int64_t)floor(p->y / tol)) & (cap - 1);
+}
+
 size_t g2g_dedupe(g2g_mesh *m, double tol) {
   size_t n = m->npts, cap = 64;
   while (cap < 2 * n) cap *= 2;
@@ -28,9 +34,17 @@ size_t g2g_dedupe(g2g_mesh *m, double tol) {
   }
   memset(slot, 0xff, cap * sizeof *slot);
   size_t kept = 0;
+  /* The table is far larger than the caches: each point's slot is
+   * worked out AHEAD points early and fetched while the others go in. */
+  size_t ring[AHEAD];
+  for (size_t i = 0; i < n && i < AHEAD; i++) ring[i] = slot_of(&m->pts[i], tol, cap);
   for (size_t i = 0; i < n; i++) {
     int64_t qx = (int64_t)floor(m->pts[i].x / tol), qy = (int64_t)floor(m->pts[i].y / tol);
-    size_t h = (size_t)mix(qx, qy) & (cap - 1);
+    size_t h = ring[i % AHEAD];
+    if (i + AHEAD < n) {
+      ring[i % AHEAD] = slot_of(&m->pts[i + AHEAD], tol, cap);
+      __builtin_prefetch(&slot[ring[i % AHEAD]]);
+    }
     uint32_t found = UINT32_MAX;
     while (slot[h] != UINT32_MAX) {
       const g2g_point *p = &m->pts[slot[h]];
