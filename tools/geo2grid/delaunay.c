@@ -366,41 +366,112 @@ static int cmp_xy(const void *pa, const void *pb) {
   return (a->y > b->y) - (a->y < b->y);
 }
 
+static const double hull_dir[8][2] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}};
+
+/* One thread's share of the points for the hull: [a, b). */
+typedef struct {
+  const g2g_mesh *m;
+  size_t a, b;
+  size_t ext[8];       /* the first extreme point of the share in each direction */
+  const size_t *oct;   /* the survey's extremes (the octagon) */
+  g2g_point *out;      /* the share's points outside the octagon, in order */
+  size_t n, cap;
+  int oom;
+} hull_share;
+
+static void *hull_extremes(void *arg) {
+  hull_share *h = arg;
+  const g2g_point *pts = h->m->pts;
+  for (int k = 0; k < 8; k++) h->ext[k] = h->a;
+  for (size_t i = h->a + 1; i < h->b; i++)
+    for (int k = 0; k < 8; k++) {
+      const g2g_point *p = &pts[i], *e = &pts[h->ext[k]];
+      if (hull_dir[k][0] * p->x + hull_dir[k][1] * p->y > hull_dir[k][0] * e->x + hull_dir[k][1] * e->y)
+        h->ext[k] = i;
+    }
+  return NULL;
+}
+
+static void *hull_candidates(void *arg) {
+  hull_share *h = arg;
+  const g2g_point *pts = h->m->pts;
+  for (size_t i = h->a; i < h->b; i++) {
+    int inside = 1;
+    for (int k = 0; k < 8 && inside; k++) {
+      const g2g_point *a = &pts[h->oct[k]], *b = &pts[h->oct[(k + 1) % 8]];
+      if (a->x == b->x && a->y == b->y) continue;
+      inside = cross3(a, b, &pts[i]) > 0;
+    }
+    if (inside) continue;
+    if (h->n == h->cap) {
+      size_t cap = h->cap ? 2 * h->cap : 64;
+      void *q = realloc(h->out, cap * sizeof *h->out);
+      if (!q) {
+        h->oom = 1;
+        return NULL;
+      }
+      h->out = q;
+      h->cap = cap;
+    }
+    h->out[h->n++] = pts[i];
+  }
+  return NULL;
+}
+
+#define HULL_MAX_THREADS 8
+
+/* fn on every share, on threads when the survey is large. */
+static void hull_pass(void *(*fn)(void *), hull_share *s, int n) {
+  pthread_t th[HULL_MAX_THREADS];
+  int started[HULL_MAX_THREADS] = {0};
+  for (int k = 1; k < n; k++) started[k] = pthread_create(&th[k], NULL, fn, &s[k]) == 0;
+  fn(&s[0]);
+  for (int k = 1; k < n; k++) {
+    if (started[k]) pthread_join(th[k], NULL);
+    else fn(&s[k]);
+  }
+}
+
 /* The convex hull, counter-clockwise and closed (h[k-1] == h[0]), or
  * NULL when out of memory. Points inside the octagon of the extremes in
  * eight directions cannot be on the hull (Akl and Toussaint), so only the
  * few outside it are sorted (Andrew's monotone chain): no copy of the
- * survey, whatever its size. */
+ * survey, whatever its size. Both passes over the points run on every
+ * processor (shares in order: the first extreme of each direction, and
+ * the points outside in order, as one pass finds them). */
 g2g_point *g2g_convex_hull(const g2g_mesh *m, size_t *count) {
-  static const double dir[8][2] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}};
-  size_t ext[8] = {0};
-  for (size_t i = 1; i < m->npts; i++)
-    for (int k = 0; k < 8; k++) {
-      const g2g_point *p = &m->pts[i], *e = &m->pts[ext[k]];
-      if (dir[k][0] * p->x + dir[k][1] * p->y > dir[k][0] * e->x + dir[k][1] * e->y) ext[k] = i;
-    }
-  size_t n = 0, cap = 64;
-  g2g_point *p = malloc(cap * sizeof *p);
-  if (!p) return NULL;
-  for (size_t i = 0; i < m->npts; i++) {
-    int inside = 1;
-    for (int k = 0; k < 8 && inside; k++) {
-      const g2g_point *a = &m->pts[ext[k]], *b = &m->pts[ext[(k + 1) % 8]];
-      if (a->x == b->x && a->y == b->y) continue;
-      inside = cross3(a, b, &m->pts[i]) > 0;
-    }
-    if (inside) continue;
-    if (n == cap) {
-      void *q = realloc(p, 2 * cap * sizeof *p);
-      if (!q) {
-        free(p);
-        return NULL;
-      }
-      p = q;
-      cap *= 2;
-    }
-    p[n++] = m->pts[i];
+  long cpus = m->npts < 200000 ? 1 : sysconf(_SC_NPROCESSORS_ONLN);
+  int nthreads = cpus < 1 ? 1 : cpus > HULL_MAX_THREADS ? HULL_MAX_THREADS : (int)cpus;
+  hull_share s[HULL_MAX_THREADS];
+  memset(s, 0, sizeof s);
+  for (int k = 0; k < nthreads; k++) {
+    s[k].m = m;
+    s[k].a = m->npts * (size_t)k / (size_t)nthreads;
+    s[k].b = m->npts * (size_t)(k + 1) / (size_t)nthreads;
   }
+  hull_pass(hull_extremes, s, nthreads);
+  size_t ext[8] = {0};
+  for (int t = 0; t < nthreads; t++)
+    for (int k = 0; k < 8 && s[t].a < s[t].b; k++) {
+      const g2g_point *p = &m->pts[s[t].ext[k]], *e = &m->pts[ext[k]];
+      if (t == 0 || hull_dir[k][0] * p->x + hull_dir[k][1] * p->y > hull_dir[k][0] * e->x + hull_dir[k][1] * e->y)
+        ext[k] = s[t].ext[k];
+    }
+  for (int k = 0; k < nthreads; k++) s[k].oct = ext;
+  hull_pass(hull_candidates, s, nthreads);
+  size_t n = 0;
+  int oom = 0;
+  for (int k = 0; k < nthreads; k++) {
+    n += s[k].n;
+    oom |= s[k].oom;
+  }
+  g2g_point *p = oom ? NULL : malloc((n ? n : 1) * sizeof *p);
+  for (size_t k = 0, o = 0; k < (size_t)nthreads; k++) {
+    if (p && s[k].n) memcpy(p + o, s[k].out, s[k].n * sizeof *p);
+    o += s[k].n;
+    free(s[k].out);
+  }
+  if (!p) return NULL;
   g2g_point *h = malloc((2 * n + 1) * sizeof *h);
   if (!h) {
     free(p);

@@ -692,14 +692,22 @@ static int cmp_float(const void *a, const void *b) {
   return (x > y) - (x < y);
 }
 
-/* The survey's spacing as edge_limit.c takes it (the upper quartile of
- * the Delaunay edges' lengths), from the triangles whose centroid lies in
- * one of SPACING_TILES tiles spread over the survey. -1 on failure. */
-static double sample_spacing(tiling *w, char *err, size_t errsize) {
-  size_t nt = w->tx * w->ty, step = nt / SPACING_TILES + 1, n = 0, cap = 0;
-  float *len = NULL;
-  double spacing = 0;
-  for (size_t t = step / 2; t < nt; t += step) {
+/* The edges of the triangles whose centroid lies in sample tile t, from
+ * a run with the first margin (as edge_limit.c takes them). */
+typedef struct {
+  tiling *w;
+  size_t first, step, nt, every; /* samples first, first + every, ... */
+  float **len;                   /* per sample */
+  size_t *n;
+  int failed;
+  char err[256];
+} spacing_share;
+
+static void *sample_edges(void *arg) {
+  spacing_share *sh = arg;
+  tiling *w = sh->w;
+  for (size_t k = sh->first, t = sh->step / 2 + k * sh->step; t < sh->nt && !sh->failed;
+       k += sh->every, t = sh->step / 2 + k * sh->step) {
     run r;
     memset(&r, 0, sizeof r);
     r.w = w;
@@ -709,12 +717,9 @@ static double sample_spacing(tiling *w, char *err, size_t errsize) {
     r.hx = w->x0 + (double)(r.ti + 1) * w->tw + w->margin0;
     r.ly = w->y0 + (double)r.tj * w->th - w->margin0;
     r.hy = w->y0 + (double)(r.tj + 1) * w->th + w->margin0;
-    int rc = run_triangulate(&r, err, errsize);
-    if (rc < 0) {
-      run_free(&r);
-      free(len);
-      return -1;
-    }
+    int rc = run_triangulate(&r, sh->err, sizeof sh->err);
+    size_t n = 0, cap = 0;
+    float *len = NULL;
     for (size_t i = 0; rc == 0 && i < r.t.ntri; i++) {
       const g2g_point *p[3];
       for (int c = 0; c < 3; c++) p[c] = &r.lm.pts[r.t.tri[i][c]];
@@ -724,10 +729,9 @@ static double sample_spacing(tiling *w, char *err, size_t errsize) {
         cap = cap ? 2 * cap : 4096;
         void *q = realloc(len, cap * sizeof *len);
         if (!q) {
-          run_free(&r);
-          free(len);
-          snprintf(err, errsize, "out of memory for the spacing");
-          return -1;
+          snprintf(sh->err, sizeof sh->err, "out of memory for the spacing");
+          rc = -1;
+          break;
         }
         len = q;
       }
@@ -735,12 +739,59 @@ static double sample_spacing(tiling *w, char *err, size_t errsize) {
         len[n++] = (float)hypot(p[(c + 1) % 3]->x - p[c]->x, p[(c + 1) % 3]->y - p[c]->y);
     }
     run_free(&r);
+    sh->len[k] = len;
+    sh->n[k] = n;
+    if (rc < 0) sh->failed = 1;
   }
+  return NULL;
+}
+
+/* The survey's spacing as edge_limit.c takes it (the upper quartile of
+ * the Delaunay edges' lengths), from the triangles whose centroid lies in
+ * one of SPACING_TILES tiles spread over the survey, triangulated on
+ * every processor. -1 on failure. */
+static double sample_spacing(tiling *w, char *err, size_t errsize) {
+  size_t nt = w->tx * w->ty, step = nt / SPACING_TILES + 1, ns = 0, n = 0;
+  for (size_t t = step / 2; t < nt; t += step) ns++;
+  float **len = calloc(ns ? ns : 1, sizeof *len);
+  size_t *cnt = calloc(ns ? ns : 1, sizeof *cnt);
+  double spacing = -1;
+  int nthreads = thread_count();
+  spacing_share sh[MAX_THREADS];
+  if (!len || !cnt) {
+    snprintf(err, errsize, "out of memory for the spacing");
+    goto done;
+  }
+  for (int k = 0; k < nthreads; k++) {
+    sh[k] = (spacing_share){w, (size_t)k, step, nt, (size_t)nthreads, len, cnt, 0, ""};
+  }
+  on_threads(sample_edges, sh, sizeof *sh, nthreads);
+  for (int k = 0; k < nthreads; k++)
+    if (sh[k].failed) {
+      snprintf(err, errsize, "%s", sh[k].err);
+      goto done;
+    }
+  /* The samples' lengths one after another, sorted. */
+  for (size_t k = 0; k < ns; k++) n += cnt[k];
+  float *all = malloc((n ? n : 1) * sizeof *all);
+  if (!all) {
+    snprintf(err, errsize, "out of memory for the spacing");
+    goto done;
+  }
+  for (size_t k = 0, o = 0; k < ns; k++) {
+    if (cnt[k]) memcpy(all + o, len[k], cnt[k] * sizeof *all);
+    o += cnt[k];
+  }
+  spacing = 0;
   if (n) {
-    qsort(len, n, sizeof *len, cmp_float);
-    spacing = len[(n - 1) * 3 / 4];
+    qsort(all, n, sizeof *all, cmp_float);
+    spacing = all[(n - 1) * 3 / 4];
   }
+  free(all);
+done:
+  for (size_t k = 0; len && k < ns; k++) free(len[k]);
   free(len);
+  free(cnt);
   return spacing;
 }
 
