@@ -2,7 +2,6 @@
  * layout of the tyre property file, docs/formats/soil.md), get, set and
  * validation. One table row per key holds everything about it. */
 #include <math.h>
-#include <stdarg.h>
 #include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -174,19 +173,9 @@ typedef struct {
   int section;
 } soil_reader;
 
-#if defined(__GNUC__)
-__attribute__((format(printf, 5, 6)))
-#endif
 /* "FILE:LINE: KEY: what is wrong" (without "KEY: " when key is NULL). */
-static int at(soil_reader *r, unsigned line, int code, const char *key, const char *fmt, ...) {
-  char what[200];
-  va_list ap;
-  va_start(ap, fmt);
-  vsnprintf(what, sizeof what, fmt, ap);
-  va_end(ap);
-  if (key) return sk_fail(r->err, code, "%s:%u: %s: %s", r->name, line, key, what);
-  return sk_fail(r->err, code, "%s:%u: %s", r->name, line, what);
-}
+#define at(r, line, code, key, ...) \
+  sk_tir_fail_at((r)->name, (r)->err, (line), (code), (key), __VA_ARGS__)
 
 static int read_meta(soil_reader *r, int m, const sk_tir_value *v) {
   const char *key = meta_name(m);
@@ -290,15 +279,11 @@ static int read_section_line(soil_reader *r, const char *s, size_t n) {
   return SKOG_OK;
 }
 
-static int read_line(soil_reader *r, const char *s, size_t n) {
-  char why[96];
-  if (sk_tir_check_bytes(s, n, why, sizeof why)) return at(r, r->lines, SKOG_EFORMAT, NULL, "%s", why);
-  size_t i = 0;
-  while (i < n && sk_tir_is_space(s[i])) i++;
-  if (i == n || s[i] == '$') return SKOG_OK;
-  if (s[i] == '[') return read_section_line(r, s + i, n - i);
-  if (sk_tir_is_name_start(s[i])) return read_key_line(r, s + i, n - i);
-  return at(r, r->lines, SKOG_EFORMAT, NULL, "not a section, 'KEY = value', comment or blank line");
+static int section_line(void *r, const char *s, size_t n) { return read_section_line(r, s, n); }
+static int key_line(void *r, const char *s, size_t n) { return read_key_line(r, s, n); }
+static void end_line(void *ctx) {
+  soil_reader *r = ctx;
+  if (r->section >= 0) r->section_last[r->section] = r->lines;
 }
 
 static unsigned section_end(const soil_reader *r, int sec) {
@@ -374,22 +359,9 @@ int skog_soil_params_load_memory(const char *text, size_t size, const char *name
   r->err = err;
   r->section = -1;
   for (int q = 0; q < SK_U_COUNT; q++) r->unit_si[q] = 1.0;
-  int rc = SKOG_OK;
-  size_t pos = 0, n;
-  const char *line;
-  while (rc == SKOG_OK && sk_tir_next_line(text, size, &pos, &line, &n)) {
-    r->lines++;
-    if (n > SK_TIR_MAX_LINE) {
-      rc = at(r, r->lines, SKOG_EFORMAT, NULL, "line longer than %d bytes", SK_TIR_MAX_LINE);
-      break;
-    }
-    rc = read_line(r, line, n);
-    if (rc == SKOG_OK && r->section >= 0) r->section_last[r->section] = r->lines;
-  }
-  if (rc == SKOG_OK) {
-    if (r->lines == 0) r->lines = 1; /* an empty file's errors are at line 1 */
-    rc = finish(r, p);
-  }
+  const sk_tir_lines lines = {section_line, key_line, end_line};
+  int rc = sk_tir_read_lines(text, size, name, err, &r->lines, &lines, r);
+  if (rc == SKOG_OK) rc = finish(r, p);
   free(r);
   if (rc != SKOG_OK) {
     free(p);

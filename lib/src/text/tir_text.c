@@ -4,6 +4,7 @@
 
 #include <errno.h>
 #include <locale.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -152,6 +153,48 @@ int sk_tir_next_line(const char *text, size_t size, size_t *pos, const char **li
   *line = s;
   *n = len;
   return 1;
+}
+
+int sk_tir_fail_at(const char *name, skog_error *err, unsigned line, int code, const char *key,
+                   const char *fmt, ...) {
+  char what[200];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(what, sizeof what, fmt, ap);
+  va_end(ap);
+  if (key) return sk_fail(err, code, "%s:%u: %s: %s", name, line, key, what);
+  return sk_fail(err, code, "%s:%u: %s", name, line, what);
+}
+
+static int read_one_line(const char *s, size_t n, const char *name, skog_error *err,
+                         unsigned line, const sk_tir_lines *h, void *ctx) {
+  char why[96];
+  if (sk_tir_check_bytes(s, n, why, sizeof why))
+    return sk_tir_fail_at(name, err, line, SKOG_EFORMAT, NULL, "%s", why);
+  size_t i = 0;
+  while (i < n && sk_tir_is_space(s[i])) i++;
+  if (i == n || s[i] == '$') return SKOG_OK;
+  if (s[i] == '[') return h->section(ctx, s + i, n - i);
+  if (sk_tir_is_name_start(s[i])) return h->key(ctx, s + i, n - i);
+  return sk_tir_fail_at(name, err, line, SKOG_EFORMAT, NULL,
+                        "not a section, 'KEY = value', comment or blank line");
+}
+
+int sk_tir_read_lines(const char *text, size_t size, const char *name, skog_error *err,
+                      unsigned *line, const sk_tir_lines *h, void *ctx) {
+  int rc = SKOG_OK;
+  size_t pos = 0, n;
+  const char *s;
+  while (rc == SKOG_OK && sk_tir_next_line(text, size, &pos, &s, &n)) {
+    ++*line;
+    if (n > SK_TIR_MAX_LINE)
+      return sk_tir_fail_at(name, err, *line, SKOG_EFORMAT, NULL, "line longer than %d bytes",
+                            SK_TIR_MAX_LINE);
+    rc = read_one_line(s, n, name, err, *line, h, ctx);
+    if (rc == SKOG_OK && h->end_line) h->end_line(ctx);
+  }
+  if (rc == SKOG_OK && *line == 0) *line = 1; /* an empty file's errors are at line 1 */
+  return rc;
 }
 
 /* --- units ---------------------------------------------------------------- */

@@ -54,6 +54,32 @@ int sk_tir_check_bytes(const char *s, size_t n, char *why, size_t cap);
  * skipped, CRLF taken as LF): 1 with *line and *n, 0 at the end. */
 int sk_tir_next_line(const char *text, size_t size, size_t *pos, const char **line, size_t *n);
 
+/* "NAME:LINE: KEY: what is wrong" (without "KEY: " when key is NULL) into
+ * err; returns code. */
+int sk_tir_fail_at(const char *name, skog_error *err, unsigned line, int code, const char *key,
+                   const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 6, 7)))
+#endif
+    ;
+
+/* What a TeimOrbit reader does with its lines: a [SECTION] line and a
+ * KEY = value line (from their first non-blank byte), and, after every
+ * line read without error, end_line. ctx is the reader's. */
+typedef struct {
+  int (*section)(void *ctx, const char *s, size_t n);
+  int (*key)(void *ctx, const char *s, size_t n);
+  void (*end_line)(void *ctx);
+} sk_tir_lines;
+
+/* Reads text line by line, *line counting them (the handlers' errors name
+ * it; 1 after an empty file): a line longer than SK_TIR_MAX_LINE or with a
+ * control byte is an error of the file `name`, blank and $ comment lines
+ * are skipped, anything else that is not a section or a key is refused.
+ * SKOG_OK, or the first error. */
+int sk_tir_read_lines(const char *text, size_t size, const char *name, skog_error *err,
+                      unsigned *line, const sk_tir_lines *h, void *ctx);
+
 /* The base quantities a [UNITS] section may choose. */
 enum { SK_U_LENGTH, SK_U_FORCE, SK_U_ANGLE, SK_U_MASS, SK_U_TIME, SK_U_PRESSURE, SK_U_COUNT };
 extern const char *const sk_tir_unit_keys[SK_U_COUNT];
