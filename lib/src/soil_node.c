@@ -141,6 +141,17 @@ static void sort_along(sk_soil_point *p, int m) {
   }
 }
 
+/* The sinkage at a in the segment from element i to i + 1 (p[i].along < a
+ * <= p[i + 1].along): linear if they are no farther apart than gap, else
+ * each end's within hs of it and -1 between. */
+static inline double segment_z(const sk_soil_point *p, int i, double a, double hs, double gap) {
+  const double span = p[i + 1].along - p[i].along;
+  if (span <= gap) return span > 0 ? p[i].z + (p[i + 1].z - p[i].z) * (a - p[i].along) / span : p[i].z;
+  if (a <= p[i].along + hs) return p[i].z;
+  if (a >= p[i + 1].along - hs) return p[i + 1].z;
+  return -1;
+}
+
 /* The disc's sinkage at distance a along the heading: linear between
  * neighbouring elements (no farther apart than gap), the end element's
  * within hs of it, -1 elsewhere. *k (from 0 to m - 2) is where the last
@@ -157,11 +168,7 @@ static inline double profile_at(const sk_soil_point *p, int m, double a, double 
   while (i + 1 < m && a > p[i + 1].along) i++;
   if (i + 1 == m) return p[m - 1].z;
   *k = i;
-  double span = p[i + 1].along - p[i].along;
-  if (span <= gap) return span > 0 ? p[i].z + (p[i + 1].z - p[i].z) * (a - p[i].along) / span : p[i].z;
-  if (a <= p[i].along + hs) return p[i].z;
-  if (a >= p[i + 1].along - hs) return p[i + 1].z;
-  return -1;
+  return segment_z(p, i, a, hs, gap);
 }
 
 int sk_soil_press_disc(skog_soil *s, sk_soil_record *rec, double K, sk_soil_point *pts, int m,
@@ -214,8 +221,13 @@ int sk_soil_press_disc(skog_soil *s, sk_soil_record *rec, double K, sk_soil_poin
         const double px = x0 + u * dx - cx;
         const double along = px * h0 + py * h1, across = -px * h1 + py * h0;
         if (fabs(across) > hl) continue;
-        if (!cur) seg = 0;
-        const double Z = profile_at(pts, m, along, lo, hi, hs, gap, &seg);
+        double Z;
+        if (cur && m > 1 && pts[seg].along < along && along <= pts[seg + 1].along) {
+          Z = segment_z(pts, seg, along, hs, gap); /* the last node's segment holds it */
+        } else {
+          if (!cur) seg = 0;
+          Z = profile_at(pts, m, along, lo, hi, hs, gap, &seg);
+        }
         if (!(Z > 0)) continue;
         sk_soil_node *nd = cur ? sk_soil_cursor_node(cur, i, j) : NULL;
         if (!nd && !(nd = sk_soil_tiles_get_at(&s->tiles, cur, i, j))) {
