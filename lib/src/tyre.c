@@ -127,6 +127,9 @@ void skog_tyre_reset(skog_tyre *t) {
   memset(t->ring_d, 0, all * sizeof *t->ring_d);
   memset(t->ring_p, 0, all * sizeof *t->ring_p);
   memset(t->pinned, 0, all * sizeof *t->pinned);
+  /* the ring's inputs between steps (tyre_ring.c sets and clears them) */
+  for (size_t k = 0; k < all; k++) t->gap[k] = -INFINITY;
+  for (int k = 0; k < 2 * t->ne; k++) t->ring_soil[k] = NULL;
   memset(&t->frame, 0, sizeof t->frame);
   t->ncontact = 0;
   t->stepped = 0;

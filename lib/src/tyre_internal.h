@@ -120,7 +120,7 @@ struct skog_tyre {
 
   /* The ring (tyre_ring.c), per element (nd * ne), kept as the next
    * step's warm start. */
-  double *gap;               /* g_i of the last search, -INFINITY: no ground */
+  double *gap;               /* g_i for the ring; -INFINITY (no ground) between steps */
   double *ring_d, *ring_p;   /* the ring's d_i (free elements too) and p_i */
   unsigned char *pinned;     /* held at the ground's bound */
   double *ring_work;         /* scratch of the solve and its window: 12 ne */

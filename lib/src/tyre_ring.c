@@ -538,16 +538,12 @@ int sk_ring_contacts(skog_tyre *t) {
       dr->first = first;
       continue;
     }
+    /* gap is -INFINITY and ring_soil NULL between steps (tyre.c): only the
+     * contacts are set, and put back after the solve. */
     int any_soil = 0;
-    for (int i = 0; i < ne; i++) gap[i] = -INFINITY;
     for (int m = 0; m < dr->count; m++) {
       gap[cs[m].index] = cs[m].g;
-      any_soil |= cs[m].soil;
-    }
-    if (any_soil) {
-      for (int i = 0; i < ne; i++) t->ring_soil[i] = NULL;
-      for (int m = 0; m < dr->count; m++)
-        if (cs[m].soil) t->ring_soil[cs[m].index] = &cs[m].law;
+      if (cs[m].soil) t->ring_soil[cs[m].index] = &cs[m].law, any_soil = 1;
     }
     pb.g = gap;
     pb.soil = any_soil ? t->ring_soil : NULL;
@@ -556,8 +552,12 @@ int sk_ring_contacts(skog_tyre *t) {
                  : sk_ring_solve_window(&pb, SK_RING_WINDOW_TOL * pb.tol, d, p, pinned,
                                         t->ring_work, t->ring_window_pinned, t->ring_soil + ne,
                                         &t->ring_stats);
+    for (int m = 0; m < dr->count; m++) {
+      gap[cs[m].index] = -INFINITY;
+      t->ring_soil[cs[m].index] = NULL;
+    }
     if (rc != SKOG_OK) return rc;
-    for (int i = 0; i < ne; i++) defl[i] = d[i];
+    memcpy(defl, d, (size_t)ne * sizeof *d);
     /* In contact: the ground pushes (§4); the others are free, deflected
      * or not, and leave the list. The order stays that of the search. */
     for (int m = 0; m < dr->count; m++) {
