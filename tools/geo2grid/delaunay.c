@@ -589,27 +589,11 @@ static int tiled(g2g_mesh *m, g2g_topology *topo, g2g_diag *d) {
   tiling w;
   memset(&w, 0, sizeof w);
   w.m = m;
-  w.x0 = w.y0 = INFINITY;
-  w.x1 = w.y1 = -INFINITY;
-  for (size_t k = 0; k < m->npts; k++) {
-    w.x0 = fmin(w.x0, m->pts[k].x);
-    w.x1 = fmax(w.x1, m->pts[k].x);
-    w.y0 = fmin(w.y0, m->pts[k].y);
-    w.y1 = fmax(w.y1, m->pts[k].y);
-  }
-  double W = w.x1 - w.x0, H = w.y1 - w.y0;
-  if (!(W > 0 && H > 0)) return 1;
-  double tiles = ceil((double)m->npts / TILE_POINTS);
-  w.tx = (size_t)fmax(1, round(sqrt(tiles * W / H)));
-  w.ty = (size_t)fmax(1, ceil(tiles / (double)w.tx));
-  /* Tiles a little larger than the box, and off its round numbers, so
-   * that circumcentres of a regular grid do not fall on tile edges. */
-  w.tw = W * 1.0000314159 / (double)w.tx;
-  w.th = H * 1.0000314159 / (double)w.ty;
-  w.x0 -= W * 1.27e-5;
-  w.y0 -= H * 1.27e-5;
-  w.x1 += W * 1.27e-5;
-  w.y1 += H * 1.27e-5;
+  g2g_tile_layout lay;
+  if (g2g_tile_layout_of(m, TILE_POINTS, &lay)) return 1;
+  const double W = lay.W, H = lay.H;
+  w.x0 = lay.x0, w.y0 = lay.y0, w.x1 = lay.x1, w.y1 = lay.y1;
+  w.tw = lay.tw, w.th = lay.th, w.tx = lay.tx, w.ty = lay.ty;
   /* Margin: two and a half mean spacings (a tile that needs more doubles it). */
   w.margin0 = 2.5 * sqrt(W * H / (double)m->npts);
   size_t nt = w.tx * w.ty;

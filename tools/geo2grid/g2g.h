@@ -58,6 +58,20 @@ void g2g_mesh_free(g2g_mesh *m);
 int g2g_mesh_add_point(g2g_mesh *m, double x, double y, double z, double mu);
 int g2g_mesh_add_tri(g2g_mesh *m, uint32_t a, uint32_t b, uint32_t c, double mu);
 
+/* How a large survey is cut into tiles of about tile_points points (the
+ * whole survey's Delaunay in delaunay.c, the tiled pipeline in tiled.c):
+ * the points' box, W x H, widened by a hair each side; tx x ty tiles of
+ * tw x th, a little larger than the box and off its round numbers, so
+ * that a regular survey's circumcentres do not fall on tile edges. */
+typedef struct {
+  double x0, y0, x1, y1; /* the widened box */
+  double W, H;           /* the points' own extent */
+  double tw, th;
+  size_t tx, ty;
+} g2g_tile_layout;
+/* 0, or -1 when the points lie on a line (W or H not > 0). */
+int g2g_tile_layout_of(const g2g_mesh *m, size_t tile_points, g2g_tile_layout *out);
+
 /* The library's limits of a grid (a grid beyond them is refused when it
  * is built, too late to say where the value came from): metres from the
  * origin of x and y, height, friction. */

@@ -102,6 +102,29 @@ int g2g_check_point(g2g_diag *d, const char *name, size_t line, double x, double
   return mu < 0 ? 0 : g2g_check_mu(d, name, line, mu);
 }
 
+int g2g_tile_layout_of(const g2g_mesh *m, size_t tile_points, g2g_tile_layout *out) {
+  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+  for (size_t k = 0; k < m->npts; k++) {
+    x0 = fmin(x0, m->pts[k].x);
+    x1 = fmax(x1, m->pts[k].x);
+    y0 = fmin(y0, m->pts[k].y);
+    y1 = fmax(y1, m->pts[k].y);
+  }
+  const double W = x1 - x0, H = y1 - y0;
+  if (!(W > 0 && H > 0)) return -1;
+  const double tiles = ceil((double)m->npts / (double)tile_points);
+  out->W = W, out->H = H;
+  out->tx = (size_t)fmax(1, round(sqrt(tiles * W / H)));
+  out->ty = (size_t)fmax(1, ceil(tiles / (double)out->tx));
+  out->tw = W * 1.0000314159 / (double)out->tx;
+  out->th = H * 1.0000314159 / (double)out->ty;
+  out->x0 = x0 - W * 1.27e-5;
+  out->y0 = y0 - H * 1.27e-5;
+  out->x1 = x1 + W * 1.27e-5;
+  out->y1 = y1 + H * 1.27e-5;
+  return 0;
+}
+
 int g2g_mesh_add_tri(g2g_mesh *m, uint32_t a, uint32_t b, uint32_t c, double mu) {
   if (m->ntri + 1 > m->cap_tri) {
     size_t cap = m->cap_tri;

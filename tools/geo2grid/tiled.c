@@ -805,27 +805,11 @@ int g2g_tiled(g2g_mesh *m, const g2g_options *o, int method, double overshoot, g
   w.g = g;
   w.method = method;
   w.overshoot = overshoot;
-  w.x0 = w.y0 = INFINITY;
-  w.x1 = w.y1 = -INFINITY;
-  for (size_t k = 0; k < m->npts; k++) {
-    w.x0 = fmin(w.x0, m->pts[k].x);
-    w.x1 = fmax(w.x1, m->pts[k].x);
-    w.y0 = fmin(w.y0, m->pts[k].y);
-    w.y1 = fmax(w.y1, m->pts[k].y);
-  }
-  double W = w.x1 - w.x0, H = w.y1 - w.y0;
-  if (!(W > 0 && H > 0)) return g2g_fail(d, "the survey's points lie on a line");
-  double tiles = ceil((double)m->npts / TILE_POINTS);
-  w.tx = (size_t)fmax(1, round(sqrt(tiles * W / H)));
-  w.ty = (size_t)fmax(1, ceil(tiles / (double)w.tx));
-  /* Off the box's round numbers (as delaunay.c), so that a regular
-   * survey's circumcentres do not fall on tile edges. */
-  w.tw = W * 1.0000314159 / (double)w.tx;
-  w.th = H * 1.0000314159 / (double)w.ty;
-  w.x0 -= W * 1.27e-5;
-  w.y0 -= H * 1.27e-5;
-  w.x1 += W * 1.27e-5;
-  w.y1 += H * 1.27e-5;
+  g2g_tile_layout lay;
+  if (g2g_tile_layout_of(m, TILE_POINTS, &lay)) return g2g_fail(d, "the survey's points lie on a line");
+  const double W = lay.W, H = lay.H;
+  w.x0 = lay.x0, w.y0 = lay.y0, w.x1 = lay.x1, w.y1 = lay.y1;
+  w.tw = lay.tw, w.th = lay.th, w.tx = lay.tx, w.ty = lay.ty;
   w.margin0 = MARGIN_SPACINGS * sqrt(W * H / (double)m->npts);
   w.tol = 1e-9 * fmax(W, H);
   size_t nt = w.tx * w.ty;
