@@ -27,10 +27,7 @@ typedef struct {
 /* A free-rolling wheel carrying LOAD along heading a from (x, y), two
  * passes over the same line. */
 static void roll(run *r, int reference) {
-  skog_error err;
-  skog_soil_params *p = soil_file("forest_till_assumed.soil");
-  assert_skog_ok(skog_soil_create(r->base, p, &r->s, &err), &err);
-  skog_soil_params_free(p);
+  r->s = soil_over(r->base, "forest_till_assumed.soil");
   sk_soil_set_reference(r->s, reference);
   r->t = tyre_file("tyres/forestry_600_55_26.5_100kPa.tir");
   const double a = 0.5, v = 1.0, dt = 1e-3, m = LOAD / 9.81, c = 2 * sqrt(1e6 * m);

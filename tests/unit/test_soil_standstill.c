@@ -47,10 +47,7 @@ static double held_wheel(skog_tyre *t, skog_soil *s) {
 static void rocking_tread_does_not_switch_shear(void **state) {
   (void)state;
   skog_terrain *base = strip();
-  skog_soil_params *p = soil_file("forest_till_assumed.soil");
-  skog_soil *s = NULL;
-  skog_error err;
-  assert_skog_ok(skog_soil_create(base, p, &s, &err), &err);
+  skog_soil *s = soil_over(base, "forest_till_assumed.soil");
   skog_tyre *t = tyre_file("tyres/forestry_600_55_26.5_100kPa.tir");
   const double zc = held_wheel(t, s), r = t->p.unloaded_radius;
   double prev = step(t, s, zc, 0, 0).fx, worst = 0;
@@ -66,17 +63,13 @@ static void rocking_tread_does_not_switch_shear(void **state) {
   assert_true(worst < 0.01);
   skog_tyre_free(t);
   skog_soil_free(s);
-  skog_soil_params_free(p);
   skog_terrain_free(base);
 }
 
 static void rolled_back_an_arc_leads_from_behind(void **state) {
   (void)state;
   skog_terrain *base = strip();
-  skog_soil_params *p = soil_file("forest_till_assumed.soil");
-  skog_soil *s = NULL;
-  skog_error err;
-  assert_skog_ok(skog_soil_create(base, p, &s, &err), &err);
+  skog_soil *s = soil_over(base, "forest_till_assumed.soil");
   skog_tyre *t = tyre_file("tyres/forestry_600_55_26.5_100kPa.tir");
   const double r = t->p.unloaded_radius, arc = 2.0 * 3.14159265358979 * r / t->ne;
   /* the same history twice, one started forward and turned, one started
@@ -96,7 +89,6 @@ static void rolled_back_an_arc_leads_from_behind(void **state) {
   assert_true(fabs(fx[0] - fx[1]) <= 0.01 * fabs(fx[1]));
   skog_tyre_free(t);
   skog_soil_free(s);
-  skog_soil_params_free(p);
   skog_terrain_free(base);
 }
 

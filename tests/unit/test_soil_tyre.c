@@ -16,15 +16,6 @@
 
 #define LOAD 30e3 /* N: a laden forwarder's wheel */
 
-static skog_soil *soil_over(const skog_terrain *base, const char *file) {
-  skog_soil_params *p = soil_file(file);
-  skog_soil *s = NULL;
-  skog_error err;
-  assert_skog_ok(skog_soil_create(base, p, &s, &err), &err);
-  skog_soil_params_free(p);
-  return s;
-}
-
 static void low_pressure_sinks_less(void **state) {
   (void)state;
   const char *soils[] = {"sandy_loam_lll_15.soil", "clayey_soil_thailand_38.soil",

@@ -44,6 +44,16 @@ static inline skog_soil_params *soil_file(const char *name) {
   return p;
 }
 
+/* A soil of soils/NAME over base. */
+static inline skog_soil *soil_over(const skog_terrain *base, const char *name) {
+  skog_soil_params *p = soil_file(name);
+  skog_soil *s = NULL;
+  skog_error err;
+  assert_skog_ok(skog_soil_create(base, p, &s, &err), &err);
+  skog_soil_params_free(p);
+  return s;
+}
+
 static inline skog_tyre *tyre_file(const char *rel) {
   char path[512];
   skog_tyre_params *p = NULL;
