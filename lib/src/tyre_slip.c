@@ -202,13 +202,17 @@ void sk_ring_friction(skog_tyre *t, const sk_wheel_frame *f, double dt) {
 
     /* On soil (§16) the shear displacement grows from the contact's
      * leading edge, where the tread first meets the ground. */
-    double lead = 0;
-    const int forward = leading_side(t, j, V != 0 ? V : v, dt) > 0;
-    for (int k = 0; k < dr->count; k++) {
-      double x = dot3(cs[k].q, tx);
-      if (k == 0 || (forward ? x > lead : x < lead)) lead = x;
+    const int forward = leading_side(t, j, V != 0 ? V : v, dt) > 0; /* kept on any ground */
+    int on_soil = 0;
+    for (int k = 0; k < dr->count && !on_soil; k++) on_soil = cs[k].soil;
+    double lead = 0, soil_ta = 0, soil_slip = 0; /* only a soil's shear reads them */
+    if (on_soil) {
+      for (int k = 0; k < dr->count; k++) {
+        double x = dot3(cs[k].q, tx);
+        if (k == 0 || (forward ? x > lead : x < lead)) lead = x;
+      }
+      soil_ta = tan(alpha), soil_slip = hypot(s, soil_ta);
     }
-    const double soil_ta = tan(alpha), soil_slip = hypot(s, soil_ta);
     /* Each element's friction lies in its own tangent plane (§6). */
     const double mu_scale = t->p.mu_scale;
     double etx[3], ety[3];
