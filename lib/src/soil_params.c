@@ -1,6 +1,7 @@
 /* The soil parameter set: the key table, the soil file (the TeimOrbit
- * layout of the tyre property file, docs/formats/soil.md), get, set and
- * validation. One table row per key holds everything about it. */
+ * layout of the tyre property file, docs/formats/soil.md, whose lines the
+ * keyed file reader keyed_file.c reads, as it does the tyre's), get, set
+ * and validation. One table row per key holds everything about it. */
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
@@ -8,10 +9,14 @@
 #include <string.h>
 
 #include "error_report.h"
+#include "keyed_file.h"
 #include "soil_params.h"
-#include "text/tir_text.h"
 
+/* The first three are every keyed file's (keyed_file.h). */
 enum { SEC_MDI_HEADER, SEC_UNITS, SEC_MODEL, SEC_PRESSURE_SINKAGE, SEC_SHEAR, SEC_LAYER, SEC_COUNT };
+_Static_assert((int)SEC_MDI_HEADER == SK_KF_SEC_MDI_HEADER && (int)SEC_UNITS == SK_KF_SEC_UNITS &&
+                   (int)SEC_MODEL == SK_KF_SEC_MODEL,
+               "a keyed file's sections come first");
 static const char *const section_names[SEC_COUNT] = {"MDI_HEADER", "UNITS", "MODEL",
                                                      "PRESSURE_SINKAGE", "SHEAR", "LAYER"};
 
@@ -60,21 +65,6 @@ static const soil_key soil_keys[] = {
 };
 #undef F
 #define NKEYS (sizeof soil_keys / sizeof soil_keys[0])
-
-/* Keys that are not parameters: header, model identification, units. */
-enum { M_FILE_TYPE, M_FILE_VERSION, M_FILE_FORMAT, M_PROPERTY_FILE_FORMAT, M_UNIT0 };
-#define NMETA (M_UNIT0 + SK_U_COUNT)
-
-static const char *meta_name(int m) {
-  static const char *const names[M_UNIT0] = {"FILE_TYPE", "FILE_VERSION", "FILE_FORMAT",
-                                             "PROPERTY_FILE_FORMAT"};
-  return m < M_UNIT0 ? names[m] : sk_tir_unit_keys[m - M_UNIT0];
-}
-static int meta_section(int m) {
-  if (m <= M_FILE_FORMAT) return SEC_MDI_HEADER;
-  if (m == M_PROPERTY_FILE_FORMAT) return SEC_MODEL;
-  return SEC_UNITS;
-}
 
 static double *field(skog_soil_params *p, const soil_key *k) {
   return (double *)(void *)((char *)p + k->offset);
@@ -159,139 +149,10 @@ int skog_soil_params_set(skog_soil_params *params, const char *key, double value
   return SKOG_OK;
 }
 
-/* --- the soil file --------------------------------------------------------------- */
-
-typedef struct {
-  const char *name;
-  skog_error *err;
-  unsigned lines;
-  unsigned key_line[NKEYS];
-  double raw[NKEYS];
-  unsigned meta_line[NMETA];
-  double unit_si[SK_U_COUNT];
-  unsigned section_first[SEC_COUNT], section_last[SEC_COUNT];
-  int section;
-} soil_reader;
-
-/* "FILE:LINE: KEY: what is wrong" (without "KEY: " when key is NULL). */
-#define at(r, line, code, key, ...) \
-  sk_tir_fail_at((r)->name, (r)->err, (line), (code), (key), __VA_ARGS__)
-
-static int read_meta(soil_reader *r, int m, const sk_tir_value *v) {
-  const char *key = meta_name(m);
-  char shown[64];
-  sk_tir_printable(shown, sizeof shown, v->s, v->n);
-  if (m == M_FILE_VERSION) {
-    if (v->quoted || !sk_tir_number_syntax(v->s, v->n) || !isfinite(sk_tir_parse_number(v->s, v->n)))
-      return at(r, r->lines, SKOG_EFORMAT, key, "'%s' is not a number", shown);
-    return SKOG_OK;
-  }
-  if (!v->quoted)
-    return at(r, r->lines, SKOG_EFORMAT, key, "expected a quoted string, found '%s'", shown);
-  if (m == M_FILE_TYPE)
-    return sk_tir_name_equal(v->s, v->n, "soil")
-               ? SKOG_OK
-               : at(r, r->lines, SKOG_EFORMAT, key, "'%s' is not 'soil'", shown);
-  if (m == M_FILE_FORMAT)
-    return sk_tir_name_equal(v->s, v->n, "ASCII")
-               ? SKOG_OK
-               : at(r, r->lines, SKOG_EUNSUPPORTED, key, "'%s' is not supported (only 'ASCII')",
-                    shown);
-  if (m == M_PROPERTY_FILE_FORMAT)
-    return sk_tir_name_equal(v->s, v->n, PROPERTY_FILE_FORMAT)
-               ? SKOG_OK
-               : at(r, r->lines, SKOG_EUNSUPPORTED, key,
-                    "'%s' is not a soil file ('" PROPERTY_FILE_FORMAT "')", shown);
-  int q = m - M_UNIT0;
-  double si = sk_tir_unit_value(q, v->s, v->n);
-  if (si == 0) {
-    char known[200];
-    sk_tir_unit_list(q, known, sizeof known);
-    return at(r, r->lines, SKOG_EUNSUPPORTED, key, "unknown unit '%s' (known: %s)", shown, known);
-  }
-  r->unit_si[q] = si;
-  return SKOG_OK;
-}
-
-static int read_key_line(soil_reader *r, const char *s, size_t n) {
-  size_t i = 0;
-  while (i < n && sk_tir_is_name_char(s[i])) i++;
-  size_t name_n = i;
-  while (i < n && sk_tir_is_space(s[i])) i++;
-  if (i == n || s[i] != '=')
-    return at(r, r->lines, SKOG_EFORMAT, NULL, "not a section, 'KEY = value', comment or blank line");
-  i++;
-  char shown[64];
-  sk_tir_printable(shown, sizeof shown, s, name_n);
-  const soil_key *k = find_key(s, name_n);
-  int m = -1;
-  for (int j = 0; !k && j < NMETA; j++)
-    if (sk_tir_name_equal(s, name_n, meta_name(j))) m = j;
-  if (!k && m < 0) return at(r, r->lines, SKOG_EKEY, shown, "unknown key");
-  const char *key = k ? k->name : meta_name(m);
-  int wanted = k ? k->section : meta_section(m);
-  if (r->section != wanted) {
-    if (r->section < 0)
-      return at(r, r->lines, SKOG_EFORMAT, key, "outside any section (it belongs in [%s])",
-                section_names[wanted]);
-    return at(r, r->lines, SKOG_EFORMAT, key, "in section [%s], but it belongs in [%s]",
-              section_names[r->section], section_names[wanted]);
-  }
-  unsigned *seen = k ? &r->key_line[k - soil_keys] : &r->meta_line[m];
-  if (*seen) return at(r, r->lines, SKOG_EFORMAT, key, "duplicate key (first at line %u)", *seen);
-  sk_tir_value v = {0, NULL, 0};
-  char why[160];
-  int rc = sk_tir_read_value(s + i, n - i, &v, why, sizeof why);
-  if (rc) return at(r, r->lines, rc, key, "%s", why);
-  *seen = r->lines;
-  if (m >= 0) return read_meta(r, m, &v);
-  sk_tir_printable(shown, sizeof shown, v.s, v.n);
-  if (v.quoted || !sk_tir_number_syntax(v.s, v.n))
-    return at(r, r->lines, SKOG_EFORMAT, key, "'%s' is not a number", shown);
-  double x = sk_tir_parse_number(v.s, v.n);
-  if (!isfinite(x)) return at(r, r->lines, SKOG_ERANGE, key, "'%s' is too large", shown);
-  r->raw[k - soil_keys] = x;
-  return SKOG_OK;
-}
-
-static int read_section_line(soil_reader *r, const char *s, size_t n) {
-  size_t i = 1;
-  while (i < n && sk_tir_is_space(s[i])) i++;
-  size_t start = i;
-  while (i < n && sk_tir_is_name_char(s[i])) i++;
-  size_t name_n = i - start;
-  while (i < n && sk_tir_is_space(s[i])) i++;
-  if (i == n || s[i] != ']' || name_n == 0)
-    return at(r, r->lines, SKOG_EFORMAT, NULL, "malformed section header (expected '[NAME]')");
-  char shown[64];
-  sk_tir_printable(shown, sizeof shown, s + start, name_n);
-  if (!sk_tir_rest_is_blank(s + i + 1, n - i - 1))
-    return at(r, r->lines, SKOG_EFORMAT, NULL, "unexpected text after [%s]", shown);
-  int sec = -1;
-  for (int j = 0; j < SEC_COUNT; j++)
-    if (sk_tir_name_equal(s + start, name_n, section_names[j])) sec = j;
-  if (sec < 0) return at(r, r->lines, SKOG_EFORMAT, NULL, "[%s]: unknown section", shown);
-  if (r->section_first[sec])
-    return at(r, r->lines, SKOG_EFORMAT, NULL, "[%s]: duplicate section (first at line %u)",
-              section_names[sec], r->section_first[sec]);
-  r->section = sec;
-  r->section_first[sec] = r->lines;
-  return SKOG_OK;
-}
-
-static int section_line(void *r, const char *s, size_t n) { return read_section_line(r, s, n); }
-static int key_line(void *r, const char *s, size_t n) { return read_key_line(r, s, n); }
-static void end_line(void *ctx) {
-  soil_reader *r = ctx;
-  if (r->section >= 0) r->section_last[r->section] = r->lines;
-}
-
-static unsigned section_end(const soil_reader *r, int sec) {
-  return r->section_first[sec] ? r->section_last[sec] : r->lines;
-}
+/* --- the soil file (keyed_file.c reads its lines) --------------------------------- */
 
 /* The file's value of key k in SI, N (already SI) giving the moduli's units. */
-static double to_si(const soil_reader *r, const soil_key *k, double raw, double n) {
+static double to_si(const sk_kf_reader *r, const soil_key *k, double raw, double n) {
   const soil_dim *d = &k->dim;
   double v = raw;
   if (d->length || d->length_n) v *= pow(r->unit_si[SK_U_LENGTH], d->length + d->length_n * n);
@@ -301,17 +162,8 @@ static double to_si(const soil_reader *r, const soil_key *k, double raw, double 
   return v;
 }
 
-static int finish(soil_reader *r, skog_soil_params *p) {
-  if (!r->meta_line[M_PROPERTY_FILE_FORMAT])
-    return at(r, section_end(r, SEC_MODEL), SKOG_EKEY, "PROPERTY_FILE_FORMAT",
-              "missing required key (in [MODEL], = '" PROPERTY_FILE_FORMAT "')");
-  for (size_t i = 0; i < NKEYS; i++)
-    if (!r->key_line[i])
-      return at(r, section_end(r, soil_keys[i].section), SKOG_EKEY, soil_keys[i].name,
-                "missing required key (in [%s])", section_names[soil_keys[i].section]);
-  if (!r->meta_line[M_UNIT0 + SK_U_PRESSURE])
-    r->unit_si[SK_U_PRESSURE] =
-        r->unit_si[SK_U_FORCE] / (r->unit_si[SK_U_LENGTH] * r->unit_si[SK_U_LENGTH]);
+static int finish(const sk_kf_reader *r, void *set) {
+  skog_soil_params *p = set;
   /* N first: the moduli's units depend on it. */
   const soil_key *kn = &soil_keys[0];
   p->n = r->raw[0];
@@ -329,58 +181,43 @@ static int finish(soil_reader *r, skog_soil_params *p) {
   if (bad) {
     char range[96];
     describe_range(bad, range, sizeof range);
-    return at(r, r->key_line[bad - soil_keys], SKOG_ERANGE, bad->name,
-              "%.10g%s%s is out of range: must be %s", field_get(p, bad), bad->unit[0] ? " " : "",
-              bad->unit, range);
+    return sk_kf_fail_at(r, r->key_line[bad - soil_keys], SKOG_ERANGE, bad->name,
+                         "%.10g%s%s is out of range: must be %s", field_get(p, bad),
+                         bad->unit[0] ? " " : "", bad->unit, range);
   }
   if (!carries_load(p))
-    return at(r, r->key_line[1] > r->key_line[2] ? r->key_line[1] : r->key_line[2], SKOG_ERANGE,
-              "KPHI", "0 with KC 0: the soil would carry no load");
+    return sk_kf_fail_at(r, r->key_line[1] > r->key_line[2] ? r->key_line[1] : r->key_line[2],
+                         SKOG_ERANGE, "KPHI", "0 with KC 0: the soil would carry no load");
   return SKOG_OK;
 }
+
+/* Every soil key is required. */
+static void key_at(size_t i, sk_kf_key *out) {
+  out->name = soil_keys[i].name;
+  out->section = soil_keys[i].section;
+  out->required = 1;
+}
+static void *set_new(void) { return params_new(); }
+static void set_free(void *p) { free(p); }
+
+static const sk_kf_format soil_file = {
+    .what = "soil file", .file_type = "soil",
+    .property_format = PROPERTY_FILE_FORMAT, .property_what = "a soil file",
+    .section_names = section_names, .sections = SEC_COUNT, .keys = NKEYS, .key_at = key_at,
+    .params_new = set_new, .params_free = set_free, .finish = finish};
 
 int skog_soil_params_load_memory(const char *text, size_t size, const char *name,
                                  skog_soil_params **out, skog_error *err) {
-  sk_clear_error(err);
-  if (!out) return sk_fail(err, SKOG_EINVAL, "out is NULL");
-  *out = NULL;
-  if (!name) name = "<memory>";
-  if (!text && size) return sk_fail(err, SKOG_EINVAL, "%s: text is NULL", name);
-  if (size > SK_TIR_MAX_FILE)
-    return sk_fail(err, SKOG_EFORMAT, "%s: %zu bytes is too large for a soil file", name, size);
-  soil_reader *r = calloc(1, sizeof *r);
-  skog_soil_params *p = params_new();
-  if (!r || !p) {
-    free(r);
-    free(p);
-    return sk_fail(err, SKOG_ENOMEM, "%s: out of memory", name);
-  }
-  r->name = name;
-  r->err = err;
-  r->section = -1;
-  for (int q = 0; q < SK_U_COUNT; q++) r->unit_si[q] = 1.0;
-  const sk_tir_lines lines = {section_line, key_line, end_line};
-  int rc = sk_tir_read_lines(text, size, name, err, &r->lines, &lines, r);
-  if (rc == SKOG_OK) rc = finish(r, p);
-  free(r);
-  if (rc != SKOG_OK) {
-    free(p);
-    return rc;
-  }
-  *out = p;
-  return SKOG_OK;
+  void *p = NULL;
+  int rc = sk_kf_load_memory(&soil_file, text, size, name, out ? &p : NULL, err);
+  if (out) *out = p;
+  return rc;
 }
 
 int skog_soil_params_load(const char *path, skog_soil_params **out, skog_error *err) {
-  sk_clear_error(err);
-  if (!out) return sk_fail(err, SKOG_EINVAL, "out is NULL");
-  *out = NULL;
-  if (!path) return sk_fail(err, SKOG_EINVAL, "path is NULL");
-  char *buf;
-  size_t size;
-  int rc = sk_tir_read_file(path, SK_TIR_MAX_FILE, "soil file", &buf, &size, err);
-  if (rc == SKOG_OK) rc = skog_soil_params_load_memory(buf, size, path, out, err);
-  free(buf);
+  void *p = NULL;
+  int rc = sk_kf_load(&soil_file, path, out ? &p : NULL, err);
+  if (out) *out = p;
   return rc;
 }
 

@@ -2,7 +2,8 @@
  * files: [SECTION] blocks, KEY = value lines, $ comments, single-quoted
  * strings), shared by the tyre property file (tyre_params.c) and the soil
  * file (soil_params.c). Lexing, numbers whatever the locale, units, the
- * file read into memory; each reader keeps its own keys and sections.
+ * file read into memory. The sections and keys of those two files are
+ * read by lib/src/keyed_file.c, each file giving its own table.
  *
  * Also the line and number grammar of the tools' files (skog-sim's
  * machine file, the rig tables, survey files): this folder is the one part
