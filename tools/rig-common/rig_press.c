@@ -58,6 +58,13 @@ fail:
   return rc;
 }
 
+int rig_press_on_ground(rig_press *p, const skog_tyre_params *params, const rig_ground *g,
+                        skog_terrain **terrain, skog_error *err) {
+  int rc = rig_ground_build(g, terrain, err);
+  if (rc != SKOG_OK) return rc;
+  return rig_press_init(p, params, *terrain, rig_ground_top(g), 0, err);
+}
+
 void rig_press_free(rig_press *p) {
   skog_tyre_free(p->tyre);
   p->tyre = NULL;

@@ -25,6 +25,11 @@ typedef struct {
  * at x; finds the height of first contact. */
 int rig_press_init(rig_press *p, const skog_tyre_params *params, const skog_terrain *ground,
                    double ground_top, double x, skog_error *err);
+/* The press over the ground g, hub at x = 0: g's terrain into *terrain
+ * (the caller frees it after the press; NULL when it cannot be built), then
+ * rig_press_init over it from g's top. */
+int rig_press_on_ground(rig_press *p, const skog_tyre_params *params, const rig_ground *g,
+                        skog_terrain **terrain, skog_error *err);
 void rig_press_free(rig_press *p);
 /* A new tyre from params that differ from the first ones in stiffness,
  * damping or contact-area keys only (not geometry): first contact stays. */

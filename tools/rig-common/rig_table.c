@@ -405,6 +405,20 @@ int rig_table_column(const rig_table *t, const char *name, int dim, int required
                   t->header_line, name, have);
 }
 
+int rig_table_load_with(const char *path, const rig_table_want *want, size_t n, rig_table **out,
+                        skog_error *err) {
+  int rc = rig_table_load(path, out, err);
+  for (size_t k = 0; rc == SKOG_OK && k < n; k++) {
+    int index;
+    rc = rig_table_column(*out, want[k].name, want[k].dim, want[k].required, &index, err);
+  }
+  if (rc != SKOG_OK && out) {
+    rig_table_free(*out);
+    *out = NULL;
+  }
+  return rc;
+}
+
 const rig_attr *rig_table_attr(const rig_table *t, const char *key) {
   for (int a = 0; a < t->nattr; a++)
     if (ieq(t->attr[a].key, key)) return &t->attr[a];

@@ -79,6 +79,18 @@ static inline double rig_table_at(const rig_table *t, size_t row, int col) {
 int rig_table_column(const rig_table *t, const char *name, int dim, int required, int *index,
                      skog_error *err);
 
+/* A column a reader needs of a table. */
+typedef struct {
+  const char *name;
+  int dim;      /* RIG_DIM_* */
+  int required; /* rig_table_column's */
+} rig_table_want;
+
+/* rig_table_load, then rig_table_column of each of want[0..n) in turn:
+ * SKOG_OK and *out, or the first error with *out NULL. */
+int rig_table_load_with(const char *path, const rig_table_want *want, size_t n, rig_table **out,
+                        skog_error *err);
+
 /* The attribute key (lower case), or NULL. */
 const rig_attr *rig_table_attr(const rig_table *t, const char *key);
 /* An attribute that is a number with a unit of dimension dim ("50 mm",

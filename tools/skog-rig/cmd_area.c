@@ -2,15 +2,9 @@
  * super-ellipse of model.md §11 and the element count (the report's
  * Fig. 50-51), at the KINSOL equilibrium of each load (docs/skog-rig.md). */
 #include <math.h>
-#include <stdlib.h>
-#include <string.h>
 
-#include "rig_cli.h"
 #include "rig_commands.h"
-#include "rig_kinsol.h"
-#include "rig_press.h"
-#include "rig_rand.h"
-#include "rig_table.h"
+#include "rig_sweep_run.h"
 
 static const char usage[] =
     "usage: skog-rig area --tyre FILE [--loads LIST | --deflections LIST]\n"
@@ -74,80 +68,36 @@ static void plot_area(FILE *g, const rig_common *c, const area_row *rows, size_t
   fputc('\n', g);
 }
 
-int rig_cmd_area(int argc, char **argv) {
-  rig_common c = {0};
-  c.ground = (rig_ground){RIG_GROUND_FLAT, RIG_GROUND_DEFAULT_HEIGHT, 0, 0.8};
-  rig_sweep sw = RIG_SWEEP_INIT;
-  for (int i = 1; i < argc; i++) {
-    const char *a = argv[i];
-    int r = rig_common_option(&c, argc, argv, &i, 0);
-    if (!r) r = rig_sweep_option(&sw, argc, argv, &i);
-    if (r < 0) return -r;
-    if (r) continue;
-    if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) return fputs(usage, stdout), RIG_EXIT_OK;
-    return rig_error(RIG_EXIT_USAGE, "area: unknown option '%.40s' (see skog-rig area --help)", a);
-  }
-  int loads_mode;
-  double *vals;
-  size_t n;
-  int rc = rig_sweep_finish(&sw, "area", 0, 0, &loads_mode, &vals, &n);
-  if (rc) return rc;
-  const char *measured_path = sw.measured;
-  const double noise = sw.noise, seed = sw.seed;
-  if ((rc = rig_common_finish(&c, "skog-rig-area.csv")) != 0) return free(vals), rc;
+static const rig_table_want measured_columns[] = {{"load", RIG_DIM_FORCE, 1},
+                                                   {"area", RIG_DIM_AREA, 1}};
 
-  skog_error err = {0, ""};
-  rig_table *measured = NULL;
-  skog_terrain *ground = NULL;
-  rig_press press = {0};
-  area_row *rows = calloc(n, sizeof *rows);
-  rig_outputs out;
-  int have_out = 0;
-  double r0 = 0, b = 0;
-  skog_tyre_params_get(c.tyre, "UNLOADED_RADIUS", &r0);
-  skog_tyre_params_get(c.tyre, "CONTACT_HALF_WIDTH", &b);
+/* The measured table is not an output's input here (static's is): an
+ * output may replace it, as it always could. */
+static const rig_sweep_command area_command = {
+    .name = "area", .usage = usage, .default_csv = "skog-rig-area.csv",
+    .ground = {RIG_GROUND_FLAT, RIG_GROUND_DEFAULT_HEIGHT, 0, 0.8}, .ground_ok = 0,
+    .noise_needs_deflections = 0, .deflection_zero_ok = 0,
+    .measured = measured_columns,
+    .measured_columns = sizeof measured_columns / sizeof measured_columns[0], .measured_is_input = 0};
+
+int rig_cmd_area(int argc, char **argv) {
+  rig_sweep_run run;
+  int rc = rig_sweep_run_start(&run, &area_command, argc, argv, sizeof(area_row));
+  if (rc) goto done;
   rc = RIG_EXIT_FAIL;
-  if (!rows) { rig_error(RIG_EXIT_FAIL, "out of memory"); goto done; }
-  if (measured_path) {
-    int col;
-    if (rig_table_load(measured_path, &measured, &err) != SKOG_OK ||
-        rig_table_column(measured, "load", RIG_DIM_FORCE, 1, &col, &err) != SKOG_OK ||
-        rig_table_column(measured, "area", RIG_DIM_AREA, 1, &col, &err) != SKOG_OK) {
-      rig_error(RIG_EXIT_FAIL, "%s", err.message);
-      goto done;
-    }
-  }
-  if (rig_ground_build(&c.ground, &ground, &err) != SKOG_OK ||
-      rig_press_init(&press, c.tyre, ground, 0, 0, &err) != SKOG_OK) {
-    rig_error(RIG_EXIT_FAIL, "%s", err.message);
-    goto done;
-  }
-  rig_rand rng;
-  rig_rand_seed(&rng, (uint64_t)seed);
-  for (size_t k = 0; k < n; k++) {
+  area_row *rows = run.rows;
+  double r0 = 0, b = 0;
+  skog_tyre_params_get(run.c.tyre, "UNLOADED_RADIUS", &r0);
+  skog_tyre_params_get(run.c.tyre, "CONTACT_HALF_WIDTH", &b);
+  for (size_t k = 0; k < run.n; k++) {
     area_row *r = &rows[k];
-    skog_tyre_output o = SKOG_TYRE_OUTPUT_INIT;
-    if (loads_mode) {
-      rig_equilibrium_info info;
-      r->load = vals[k];
-      if (rig_equilibrium(&press, r->load, &r->delta, &info, &err) != SKOG_OK) {
-        rig_error(RIG_EXIT_FAIL, "load %g N: %s", r->load, err.message);
-        goto done;
-      }
-      r->kinsol = info.kinsol;
-    } else {
-      r->delta = vals[k];
-    }
-    if (rig_press_at(&press, r->delta, &o, &err) != SKOG_OK) {
-      rig_error(RIG_EXIT_FAIL, "%s", err.message);
-      goto done;
-    }
-    if (!loads_mode) r->load = o.force[2];
-    r->area_se = o.area_superellipse, r->area_el = o.area_elements;
-    if (noise > 0) {
-      r->area_se *= 1 + noise * rig_rand_normal(&rng);
-      r->area_el *= 1 + noise * rig_rand_normal(&rng);
-    }
+    skog_tyre_output o;
+    rig_equilibrium_info info;
+    if (rig_sweep_run_point(&run, k, &r->load, &r->delta, &info, NULL, NULL, &o)) goto done;
+    r->kinsol = info.kinsol;
+    if (!run.loads_mode) r->load = o.force[2];
+    r->area_se = rig_sweep_run_noisy(&run, o.area_superellipse);
+    r->area_el = rig_sweep_run_noisy(&run, o.area_elements);
     r->pressure = o.mean_pressure;
     r->elements = o.elements_in_contact;
     double dc = fmin(o.deflection, r0); /* the super-ellipse's half-length, model.md §11 */
@@ -155,43 +105,33 @@ int rig_cmd_area(int argc, char **argv) {
     r->width = 2 * b;
   }
 
-  if (rig_outputs_open(&out, &c)) goto done;
-  have_out = 1;
-  FILE *f = out.f;
-  rig_write_provenance(f, "area", &c, 0);
-  fputs("#: test = area\n", f);
-  if (noise > 0) fprintf(f, "#: noise = %.10g\n#: seed = %.0f\n", noise, seed);
+  if (rig_sweep_run_open(&run, "area")) goto done;
+  FILE *f = run.out.f;
   fprintf(f, "%s,area_superellipse,area_elements,elements,mean_pressure,length,width%s\n%s,m2,m2,-,Pa,m,m%s\n",
-          loads_mode ? "load,deflection" : "deflection,load", loads_mode ? ",kinsol" : "",
-          loads_mode ? "N,m" : "m,N", loads_mode ? ",-" : "");
-  for (size_t k = 0; k < n; k++) {
+          run.loads_mode ? "load,deflection" : "deflection,load", run.loads_mode ? ",kinsol" : "",
+          run.loads_mode ? "N,m" : "m,N", run.loads_mode ? ",-" : "");
+  for (size_t k = 0; k < run.n; k++) {
     const area_row *r = &rows[k];
-    if (loads_mode)
+    if (run.loads_mode)
       fprintf(f, "%.10g,%.12g", r->load, r->delta);
     else
       fprintf(f, "%.12g,%.10g", r->delta, r->load);
     fprintf(f, ",%.8g,%.8g,%d,%.8g,%.8g,%.8g", r->area_se, r->area_el, r->elements, r->pressure,
             r->length, r->width);
-    if (loads_mode) fprintf(f, ",%d", r->kinsol);
+    if (run.loads_mode) fprintf(f, ",%d", r->kinsol);
     fputc('\n', f);
   }
-  FILE *g = rig_outputs_plot(&out, &c, 900, 600);
-  if (!g && !c.no_png && !(out.to_stdout && !c.png)) goto done;
-  if (g) plot_area(g, &c, rows, n, measured);
-  have_out = 0;
-  if ((rc = rig_outputs_commit(&out)) != 0) goto done;
-  if (!c.quiet && !out.to_stdout)
+  FILE *g;
+  if (rig_outputs_plot(&run.out, &run.c, 900, 600, &g)) goto done;
+  if (g) plot_area(g, &run.c, rows, run.n, run.measured);
+  run.have_out = 0;
+  if ((rc = rig_outputs_commit(&run.out)) != 0) goto done;
+  if (!run.c.quiet && !run.out.to_stdout)
     printf("skog-rig area: %zu %s; super-ellipse %.4g to %.4g m2, element count %.4g to %.4g m2; wrote %s\n",
-           n, loads_mode ? "loads" : "deflections", rows[0].area_se, rows[n - 1].area_se,
-           rows[0].area_el, rows[n - 1].area_el, c.csv);
+           run.n, run.loads_mode ? "loads" : "deflections", rows[0].area_se, rows[run.n - 1].area_se,
+           rows[0].area_el, rows[run.n - 1].area_el, run.c.csv);
   rc = RIG_EXIT_OK;
 done:
-  if (have_out) rig_outputs_abandon(&out);
-  rig_press_free(&press);
-  skog_terrain_free(ground);
-  rig_table_free(measured);
-  free(rows);
-  free(vals);
-  rig_common_free(&c);
-  return rc;
+  rig_sweep_run_free(&run);
+  return rc < 0 ? RIG_EXIT_OK : rc;
 }

@@ -280,8 +280,8 @@ int rig_cmd_dynamic(int argc, char **argv) {
     fz_max = fmax(fz_max, r->fz), fz_min = fmin(fz_min, r->fz);
     fx_max = fmax(fx_max, r->fx), fx_min = fmin(fx_min, r->fx);
   }
-  FILE *g = rig_outputs_plot(&out, &c, 1000, 800);
-  if (!g && !c.no_png && !(out.to_stdout && !c.png)) goto done;
+  FILE *g;
+  if (rig_outputs_plot(&out, &c, 1000, 800, &g)) goto done;
   if (g) plot_dynamic(g, &c, s, n, cfg.speed);
   have_out = 0;
   if ((rc = rig_outputs_commit(&out)) != 0) goto done;

@@ -217,8 +217,8 @@ int rig_cmd_static_soil(int argc, char **argv) {
             r->sinkage, r->rut, r->deflection, r->elements, r->on_soil, r->area_se, r->area_el,
             r->rigid, r->bekker);
   }
-  FILE *g = rig_outputs_plot(&out, &c, 900, 600);
-  if (!g && !c.no_png && !(out.to_stdout && !c.png)) goto done;
+  FILE *g;
+  if (rig_outputs_plot(&out, &c, 900, 600, &g)) goto done;
   if (g) plot_static(g, &c, soil, rows, n);
   have_out = 0;
   if ((rc = rig_outputs_commit(&out)) != 0) goto done;
@@ -317,8 +317,8 @@ int rig_cmd_dynamic_soil(int argc, char **argv) {
     fprintf(f, "%.10g,%.8g,%.10g,%.10g,%.10g,%.8g,%.8g,%.10g,%.10g,%.8g\n", r->slip, r->slip_tyre,
             r->fx, r->fz, r->my, r->sinkage, r->rut, r->compaction_resistance, r->hub_z, r->deflection);
   }
-  FILE *g = rig_outputs_plot(&out, &c, 900, 600);
-  if (!g && !c.no_png && !(out.to_stdout && !c.png)) goto done;
+  FILE *g;
+  if (rig_outputs_plot(&out, &c, 900, 600, &g)) goto done;
   if (g) plot_dynamic(g, &c, soil, rows, n, load, limit);
   have_out = 0;
   if ((rc = rig_outputs_commit(&out)) != 0) goto done;

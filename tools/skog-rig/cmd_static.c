@@ -2,16 +2,9 @@
  * flat ground, a step or a triangular cleat; the equilibrium deflection at
  * each load by KINSOL, checked against bisection (docs/skog-rig.md). */
 #include <math.h>
-#include <stdlib.h>
-#include <string.h>
 
-#include "rig_cli.h"
 #include "rig_commands.h"
-#include "tool_error.h"
-#include "rig_kinsol.h"
-#include "rig_press.h"
-#include "rig_rand.h"
-#include "rig_table.h"
+#include "rig_sweep_run.h"
 
 static const char usage[] =
     "usage: skog-rig static --tyre FILE [--ground flat|step|cleat] [--height M] [--offset M]\n"
@@ -106,134 +99,74 @@ static int plot_static(FILE *g, const rig_common *c, rig_press *press, const sta
   return 0;
 }
 
+static const rig_table_want measured_columns[] = {
+    {"deflection", RIG_DIM_LENGTH, 1}, {"fz", RIG_DIM_FORCE, 1}, {"fx", RIG_DIM_FORCE, 0}};
+
+static const rig_sweep_command static_command = {
+    .name = "static", .usage = usage, .default_csv = "skog-rig-static.csv",
+    .ground = {RIG_GROUND_FLAT, RIG_GROUND_DEFAULT_HEIGHT, 0, 0.8}, .ground_ok = 1,
+    .noise_needs_deflections = 1, .deflection_zero_ok = 1,
+    .measured = measured_columns,
+    .measured_columns = sizeof measured_columns / sizeof measured_columns[0], .measured_is_input = 1};
+
 int rig_cmd_static(int argc, char **argv) {
   if (rig_has_soil(argc, argv)) return rig_cmd_static_soil(argc, argv);
-  rig_common c = {0};
-  c.ground = (rig_ground){RIG_GROUND_FLAT, RIG_GROUND_DEFAULT_HEIGHT, 0, 0.8};
-  rig_sweep sw = RIG_SWEEP_INIT;
-  for (int i = 1; i < argc; i++) {
-    const char *a = argv[i];
-    int r = rig_common_option(&c, argc, argv, &i, 1);
-    if (!r) r = rig_sweep_option(&sw, argc, argv, &i);
-    if (r < 0) return -r;
-    if (r) continue;
-    if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) return fputs(usage, stdout), RIG_EXIT_OK;
-    return rig_error(RIG_EXIT_USAGE, "static: unknown option '%.40s' (see skog-rig static --help)", a);
-  }
-  int loads_mode;
-  double *vals;
-  size_t n;
-  int rc = rig_sweep_finish(&sw, "static", 1, 1, &loads_mode, &vals, &n);
-  if (rc) return rc;
-  const char *measured_path = sw.measured;
-  const double noise = sw.noise, seed = sw.seed;
-  if ((rc = rig_common_finish(&c, "skog-rig-static.csv")) != 0) return free(vals), rc;
-
-  skog_error err = {0, ""};
-  rig_table *measured = NULL;
-  skog_terrain *ground = NULL;
-  rig_press press = {0};
-  static_row *rows = calloc(n, sizeof *rows);
-  rig_outputs out;
-  int have_out = 0;
+  rig_sweep_run run;
+  int rc = rig_sweep_run_start(&run, &static_command, argc, argv, sizeof(static_row));
+  if (rc) goto done;
   rc = RIG_EXIT_FAIL;
-  if (!rows) { rig_error(RIG_EXIT_FAIL, "out of memory"); goto done; }
-  if (measured_path) {
-    int col;
-    if (rig_table_load(measured_path, &measured, &err) != SKOG_OK ||
-        rig_table_column(measured, "deflection", RIG_DIM_LENGTH, 1, &col, &err) != SKOG_OK ||
-        rig_table_column(measured, "fz", RIG_DIM_FORCE, 1, &col, &err) != SKOG_OK ||
-        rig_table_column(measured, "fx", RIG_DIM_FORCE, 0, &col, &err) != SKOG_OK) {
-      rig_error(RIG_EXIT_FAIL, "%s", err.message);
-      goto done;
-    }
-    if (outset_input(measured_path)) { rig_error(RIG_EXIT_FAIL, "%s", outset_error()); goto done; }
-  }
-  if (rig_ground_build(&c.ground, &ground, &err) != SKOG_OK ||
-      rig_press_init(&press, c.tyre, ground, rig_ground_top(&c.ground), 0, &err) != SKOG_OK) {
-    rig_error(RIG_EXIT_FAIL, "%s", err.message);
-    goto done;
-  }
-
-  rig_rand rng;
-  rig_rand_seed(&rng, (uint64_t)seed);
+  static_row *rows = run.rows;
   int kinsol_count = 0;
   double worst = 0;
-  for (size_t k = 0; k < n; k++) {
+  for (size_t k = 0; k < run.n; k++) {
     static_row *r = &rows[k];
-    skog_tyre_output o = SKOG_TYRE_OUTPUT_INIT;
-    if (loads_mode) {
-      rig_equilibrium_info info;
-      r->load = vals[k];
-      if (rig_equilibrium(&press, r->load, &r->delta, &info, &err) != SKOG_OK ||
-          rig_press_bisect(&press, r->load, 1e-10, &r->bisection, &r->gap, &err) != SKOG_OK) {
-        rig_error(RIG_EXIT_FAIL, "load %g N: %s", r->load, err.message);
-        goto done;
-      }
-      r->kinsol = info.kinsol;
-      r->iterations = (int)info.iterations;
-      kinsol_count += r->kinsol;
-      if (r->kinsol) worst = fmax(worst, fabs(r->delta - r->bisection));
-    } else {
-      r->delta = vals[k];
-    }
-    if (rig_press_at(&press, r->delta, &o, &err) != SKOG_OK) {
-      rig_error(RIG_EXIT_FAIL, "%s", err.message);
-      goto done;
-    }
-    r->fz = o.force[2], r->fx = o.force[0];
-    if (noise > 0) {
-      r->fz *= 1 + noise * rig_rand_normal(&rng);
-      r->fx *= 1 + noise * rig_rand_normal(&rng);
-    }
+    skog_tyre_output o;
+    rig_equilibrium_info info;
+    if (rig_sweep_run_point(&run, k, &r->load, &r->delta, &info, &r->bisection, &r->gap, &o)) goto done;
+    r->kinsol = info.kinsol;
+    r->iterations = (int)info.iterations;
+    kinsol_count += r->kinsol;
+    if (r->kinsol) worst = fmax(worst, fabs(r->delta - r->bisection));
+    r->fz = rig_sweep_run_noisy(&run, o.force[2]);
+    r->fx = rig_sweep_run_noisy(&run, o.force[0]);
     r->elements = o.elements_in_contact;
     r->area_se = o.area_superellipse, r->area_el = o.area_elements;
   }
 
-  if (rig_outputs_open(&out, &c)) goto done;
-  have_out = 1;
-  FILE *f = out.f;
-  rig_write_provenance(f, "static", &c, 1);
-  fprintf(f, "#: test = %s\n", rig_ground_name(c.ground.kind));
-  if (noise > 0) fprintf(f, "#: noise = %.10g\n#: seed = %.0f\n", noise, seed);
-  if (loads_mode) {
+  if (rig_sweep_run_open(&run, rig_ground_name(run.c.ground.kind))) goto done;
+  FILE *f = run.out.f;
+  if (run.loads_mode) {
     fputs("load,deflection,fz,fx,bisection,kinsol,iterations,step,elements,area_superellipse,area_elements\n"
           "N,m,N,N,m,-,-,N,-,m2,m2\n", f);
-    for (size_t k = 0; k < n; k++) {
+    for (size_t k = 0; k < run.n; k++) {
       const static_row *r = &rows[k];
       fprintf(f, "%.10g,%.12g,%.10g,%.10g,%.12g,%d,%d,%.6g,%d,%.8g,%.8g\n", r->load, r->delta, r->fz,
               r->fx, r->bisection, r->kinsol, r->iterations, r->gap, r->elements, r->area_se, r->area_el);
     }
   } else {
     fputs("deflection,fz,fx,elements,area_superellipse,area_elements\nm,N,N,-,m2,m2\n", f);
-    for (size_t k = 0; k < n; k++) {
+    for (size_t k = 0; k < run.n; k++) {
       const static_row *r = &rows[k];
       fprintf(f, "%.12g,%.10g,%.10g,%d,%.8g,%.8g\n", r->delta, r->fz, r->fx, r->elements, r->area_se, r->area_el);
     }
   }
-  FILE *g = rig_outputs_plot(&out, &c, 900, 600);
-  if (!g && !c.no_png && !(out.to_stdout && !c.png)) goto done;
-  if (g && plot_static(g, &c, &press, rows, n, measured, loads_mode)) goto done;
-  have_out = 0;
-  if ((rc = rig_outputs_commit(&out)) != 0) goto done;
-  if (!c.quiet && !out.to_stdout) {
-    if (loads_mode)
+  FILE *g;
+  if (rig_outputs_plot(&run.out, &run.c, 900, 600, &g)) goto done;
+  if (g && plot_static(g, &run.c, &run.press, rows, run.n, run.measured, run.loads_mode)) goto done;
+  run.have_out = 0;
+  if ((rc = rig_outputs_commit(&run.out)) != 0) goto done;
+  if (!run.c.quiet && !run.out.to_stdout) {
+    if (run.loads_mode)
       printf("skog-rig static: %zu loads on %s ground: KINSOL converged at %d, %zu in a step of the "
              "curve (bisection); max |KINSOL - bisection| %.3g m; %ld tyre evaluations; wrote %s\n",
-             n, rig_ground_name(c.ground.kind), kinsol_count, n - (size_t)kinsol_count, worst,
-             press.evaluations, c.csv);
+             run.n, rig_ground_name(run.c.ground.kind), kinsol_count, run.n - (size_t)kinsol_count, worst,
+             run.press.evaluations, run.c.csv);
     else
-      printf("skog-rig static: %zu deflections on %s ground; wrote %s\n", n,
-             rig_ground_name(c.ground.kind), c.csv);
+      printf("skog-rig static: %zu deflections on %s ground; wrote %s\n", run.n,
+             rig_ground_name(run.c.ground.kind), run.c.csv);
   }
   rc = RIG_EXIT_OK;
 done:
-  if (have_out) rig_outputs_abandon(&out);
-  rig_press_free(&press);
-  skog_terrain_free(ground);
-  rig_table_free(measured);
-  free(rows);
-  free(vals);
-  rig_common_free(&c);
-  return rc;
+  rig_sweep_run_free(&run);
+  return rc < 0 ? RIG_EXIT_OK : rc;
 }

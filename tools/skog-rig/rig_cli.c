@@ -197,20 +197,20 @@ int rig_outputs_open(rig_outputs *o, const rig_common *c) {
   return 0;
 }
 
-FILE *rig_outputs_plot(rig_outputs *o, const rig_common *c, int width, int height) {
-  if (c->no_png || (o->to_stdout && !c->png)) return NULL;
+int rig_outputs_plot(rig_outputs *o, const rig_common *c, int width, int height, FILE **g) {
+  *g = NULL;
+  if (c->no_png || (o->to_stdout && !c->png)) return 0;
   char png[4096];
   if (c->png)
     snprintf(png, sizeof png, "%s", c->png);
   else
     rig_png_beside(c->csv, png, sizeof png);
   skog_error err = {0, ""};
-  if (rig_plot_open(&o->plot, png, width, height, &err) != SKOG_OK) {
-    rig_error(RIG_EXIT_FAIL, "%s", err.message);
-    return NULL;
-  }
+  if (rig_plot_open(&o->plot, png, width, height, &err) != SKOG_OK)
+    return rig_error(RIG_EXIT_FAIL, "%s", err.message);
   o->plotting = 1;
-  return o->plot.f;
+  *g = o->plot.f;
+  return 0;
 }
 
 int rig_outputs_commit(rig_outputs *o) {

@@ -76,8 +76,9 @@ typedef struct {
 } rig_outputs;
 
 int rig_outputs_open(rig_outputs *o, const rig_common *c);
-/* The plot script, after the CSV is written; NULL when no PNG is wanted. */
-FILE *rig_outputs_plot(rig_outputs *o, const rig_common *c, int width, int height);
+/* The plot script, after the CSV is written, in *g (NULL when no PNG is
+ * wanted). 0, or RIG_EXIT_FAIL after the message. */
+int rig_outputs_plot(rig_outputs *o, const rig_common *c, int width, int height, FILE **g);
 /* Draws, then renames CSV and PNG into place. 0, or an exit code. */
 int rig_outputs_commit(rig_outputs *o);
 void rig_outputs_abandon(rig_outputs *o);
