@@ -143,6 +143,58 @@ static void soil_rig_close(soil_rig *r) {
   r->tyre = NULL;
 }
 
+/* A command's list option: its name, its values without it, their range
+ * (checked_list's). */
+typedef struct {
+  const char *opt, *def;
+  double lo, hi;
+  int lo_open;
+  const char *unit;
+} list_option;
+
+/* What both commands hold from the command line to their outputs. */
+typedef struct {
+  rig_common c;
+  const char *soil, *list; /* --soil; the list option's value, NULL: its default */
+  double *vals;
+  size_t n;
+  void *rows; /* n of the command's, zeroed */
+  soil_rig sr;
+  rig_outputs out;
+  int have_out; /* out is open and not yet committed */
+} soil_run;
+
+/* After parse: the list's values, the tyre (default_csv without -o), n
+ * rows of row_size bytes, the bin of the given length and the tyre. 0, or
+ * an exit code after the message. */
+static int soil_run_start(soil_run *s, const list_option *l, const char *default_csv,
+                          size_t row_size, double length) {
+  int rc = checked_list(l->opt, s->list ? s->list : l->def, l->lo, l->hi, l->lo_open, l->unit,
+                        &s->vals, &s->n);
+  if (rc) return rc;
+  if ((rc = rig_common_finish(&s->c, default_csv)) != 0) return rc;
+  if (!(s->rows = calloc(s->n, row_size))) return rig_error(RIG_EXIT_FAIL, "out of memory");
+  return soil_rig_open(&s->sr, &s->c, s->soil, length) ? RIG_EXIT_FAIL : 0;
+}
+
+/* The outputs, and the CSV's first lines. 0, or an exit code. */
+static int soil_run_open(soil_run *s, const char *cmd) {
+  int rc = rig_outputs_open(&s->out, &s->c);
+  if (rc) return rc;
+  s->have_out = 1;
+  write_head(s->out.f, cmd, &s->c, s->soil);
+  return 0;
+}
+
+static void soil_run_free(soil_run *s) {
+  if (s->have_out) rig_outputs_abandon(&s->out);
+  s->have_out = 0;
+  soil_rig_close(&s->sr);
+  free(s->rows);
+  free(s->vals);
+  rig_common_free(&s->c);
+}
+
 typedef struct {
   double load, z, fz, sinkage, rut, deflection, area_se, area_el, rigid, bekker;
   int elements, on_soil;
@@ -169,73 +221,58 @@ static void plot_static(FILE *g, const rig_common *c, const char *soil, const so
 }
 
 int rig_cmd_static_soil(int argc, char **argv) {
-  rig_common c = {0};
-  const char *soil = NULL, *loads = NULL, *list_opt = "--loads";
-  int rc = parse(argc, argv, "static", static_usage, &c, &soil, &list_opt, &loads, NULL, 0);
-  if (rc) return rc < 0 ? RIG_EXIT_OK : rc;
-  double *vals = NULL;
-  size_t n = 0;
-  if ((rc = checked_list("--loads", loads ? loads : "5000:60000:5000", 0, 1e6, 1, " N", &vals, &n)) != 0)
-    return rc;
-  if ((rc = rig_common_finish(&c, "skog-rig-static.csv")) != 0) return free(vals), rc;
-
-  skog_error err = {0, ""};
-  soil_rig sr = {0};
-  soil_row *rows = calloc(n, sizeof *rows);
-  rig_outputs out;
-  int have_out = 0;
+  static const list_option loads = {"--loads", "5000:60000:5000", 0, 1e6, 1, " N"};
+  soil_run s = {0};
+  const char *list_opt = "--loads";
+  int rc = parse(argc, argv, "static", static_usage, &s.c, &s.soil, &list_opt, &s.list, NULL, 0);
+  if (rc || (rc = soil_run_start(&s, &loads, "skog-rig-static.csv", sizeof(soil_row), 1)) != 0)
+    goto done;
   rc = RIG_EXIT_FAIL;
-  if (!rows) { rig_error(RIG_EXIT_FAIL, "out of memory"); goto done; }
-  if (soil_rig_open(&sr, &c, soil, 1)) goto done;
-  for (size_t k = 0; k < n; k++) {
+  skog_error err = {0, ""};
+  soil_row *rows = s.rows;
+  for (size_t k = 0; k < s.n; k++) {
     soil_row *r = &rows[k];
     skog_tyre_output o;
     skog_soil_tyre_info info;
-    r->load = vals[k];
-    if (rig_soil_press_to(&sr.bin, sr.tyre, sr.r0, r->load, &r->z, &o, &info, &err) != SKOG_OK) {
+    r->load = s.vals[k];
+    if (rig_soil_press_to(&s.sr.bin, s.sr.tyre, s.sr.r0, r->load, &r->z, &o, &info, &err) != SKOG_OK) {
       rig_error(RIG_EXIT_FAIL, "load %g N: %s", r->load, err.message);
       goto done;
     }
     r->fz = o.force[2], r->sinkage = info.sinkage, r->deflection = o.deflection;
     r->elements = o.elements_in_contact, r->on_soil = info.elements_on_soil;
     r->area_se = o.area_superellipse, r->area_el = o.area_elements;
-    skog_soil_sinkage(sr.bin.soil, 0, RIG_SOIL_WHEEL_Y, &r->rut, NULL);
-    r->rigid = rig_soil_rigid_sinkage(&sr.bin, sr.r0, sr.width, r->load);
-    r->bekker = rig_soil_bekker_z0(&sr.bin, sr.r0, sr.width, r->load);
+    skog_soil_sinkage(s.sr.bin.soil, 0, RIG_SOIL_WHEEL_Y, &r->rut, NULL);
+    r->rigid = rig_soil_rigid_sinkage(&s.sr.bin, s.sr.r0, s.sr.width, r->load);
+    r->bekker = rig_soil_bekker_z0(&s.sr.bin, s.sr.r0, s.sr.width, r->load);
   }
 
-  if (rig_outputs_open(&out, &c)) goto done;
-  have_out = 1;
-  FILE *f = out.f;
-  write_head(f, "static", &c, soil);
+  if (soil_run_open(&s, "static")) goto done;
+  FILE *f = s.out.f;
   fputs("load,hub_height,fz,sinkage,rut,tyre_deflection,elements,elements_on_soil,"
         "area_superellipse,area_elements,rigid_sinkage,bekker_z0\n"
         "N,m,N,m,m,m,-,-,m2,m2,m,m\n", f);
-  for (size_t k = 0; k < n; k++) {
+  for (size_t k = 0; k < s.n; k++) {
     const soil_row *r = &rows[k];
     fprintf(f, "%.10g,%.10g,%.10g,%.8g,%.8g,%.8g,%d,%d,%.8g,%.8g,%.8g,%.8g\n", r->load, r->z, r->fz,
             r->sinkage, r->rut, r->deflection, r->elements, r->on_soil, r->area_se, r->area_el,
             r->rigid, r->bekker);
   }
   FILE *g;
-  if (rig_outputs_plot(&out, &c, 900, 600, &g)) goto done;
-  if (g) plot_static(g, &c, soil, rows, n);
-  have_out = 0;
-  if ((rc = rig_outputs_commit(&out)) != 0) goto done;
-  if (!c.quiet && !out.to_stdout)
+  if (rig_outputs_plot(&s.out, &s.c, 900, 600, &g)) goto done;
+  if (g) plot_static(g, &s.c, s.soil, rows, s.n);
+  s.have_out = 0;
+  if ((rc = rig_outputs_commit(&s.out)) != 0) goto done;
+  if (!s.c.quiet && !s.out.to_stdout)
     printf("skog-rig static --soil: %zu loads on %s: sinkage %.1f to %.1f mm (a rigid wheel at rest "
            "%.1f to %.1f mm), tyre deflection %.1f to %.1f mm; wrote %s\n",
-           n, rig_basename(soil), 1000 * rows[0].sinkage, 1000 * rows[n - 1].sinkage,
-           1000 * rows[0].rigid, 1000 * rows[n - 1].rigid, 1000 * rows[0].deflection,
-           1000 * rows[n - 1].deflection, c.csv);
+           s.n, rig_basename(s.soil), 1000 * rows[0].sinkage, 1000 * rows[s.n - 1].sinkage,
+           1000 * rows[0].rigid, 1000 * rows[s.n - 1].rigid, 1000 * rows[0].deflection,
+           1000 * rows[s.n - 1].deflection, s.c.csv);
   rc = RIG_EXIT_OK;
 done:
-  if (have_out) rig_outputs_abandon(&out);
-  soil_rig_close(&sr);
-  free(rows);
-  free(vals);
-  rig_common_free(&c);
-  return rc;
+  soil_run_free(&s);
+  return rc < 0 ? RIG_EXIT_OK : rc;
 }
 
 static void plot_dynamic(FILE *g, const rig_common *c, const char *soil, const rig_soil_roll *r,
@@ -260,36 +297,29 @@ static void plot_dynamic(FILE *g, const rig_common *c, const char *soil, const r
 }
 
 int rig_cmd_dynamic_soil(int argc, char **argv) {
-  rig_common c = {0};
-  const char *soil = NULL, *slips = NULL, *list_opt = "--slips";
+  static const list_option slips = {"--slips", "0,0.05,0.1,0.2,0.3,0.5,0.7,0.9", 0, 0.95, 0, ""};
+  soil_run s = {0};
+  const char *list_opt = "--slips";
   double load = 30000, speed = 0.5, length = 3, dt = 1e-3;
   num_opt nums[] = {{"--load", "N", &load, 1, 1e6},     {"--speed", "m/s", &speed, 0.01, 5},
                     {"--length", "m", &length, 2, 100}, {"--sync-dt", "s", &dt, 1e-5, 0.01}};
-  int rc = parse(argc, argv, "dynamic", dynamic_usage, &c, &soil, &list_opt, &slips, nums,
+  int rc = parse(argc, argv, "dynamic", dynamic_usage, &s.c, &s.soil, &list_opt, &s.list, nums,
                  sizeof nums / sizeof nums[0]);
-  if (rc) return rc < 0 ? RIG_EXIT_OK : rc;
-  if (length / (speed * dt) > 1e7)
-    return rig_error(RIG_EXIT_USAGE, "run too long: %.3g steps at each slip (at most 1e7)",
-                     length / (speed * dt));
-  double *vals = NULL;
-  size_t n = 0;
-  if ((rc = checked_list("--slips", slips ? slips : "0,0.05,0.1,0.2,0.3,0.5,0.7,0.9", 0, 0.95, 0, "",
-                         &vals, &n)) != 0)
-    return rc;
-  if ((rc = rig_common_finish(&c, "skog-rig-dynamic.csv")) != 0) return free(vals), rc;
-
-  skog_error err = {0, ""};
-  soil_rig sr = {0};
-  rig_soil_roll *rows = calloc(n, sizeof *rows);
-  rig_outputs out;
-  int have_out = 0;
+  if (rc) goto done;
+  if (length / (speed * dt) > 1e7) {
+    rc = rig_error(RIG_EXIT_USAGE, "run too long: %.3g steps at each slip (at most 1e7)",
+                   length / (speed * dt));
+    goto done;
+  }
+  if ((rc = soil_run_start(&s, &slips, "skog-rig-dynamic.csv", sizeof(rig_soil_roll), length)) != 0)
+    goto done;
   rc = RIG_EXIT_FAIL;
-  if (!rows) { rig_error(RIG_EXIT_FAIL, "out of memory"); goto done; }
-  if (soil_rig_open(&sr, &c, soil, length)) goto done;
-  for (size_t k = 0; k < n; k++)
-    if (rig_soil_roll_run(&sr.bin, sr.tyre, sr.r0, load, speed, vals[k], length, dt, &rows[k], &err) !=
+  skog_error err = {0, ""};
+  rig_soil_roll *rows = s.rows;
+  for (size_t k = 0; k < s.n; k++)
+    if (rig_soil_roll_run(&s.sr.bin, s.sr.tyre, s.sr.r0, load, speed, s.vals[k], length, dt, &rows[k], &err) !=
         SKOG_OK) {
-      rig_error(RIG_EXIT_FAIL, "slip %g: %s", vals[k], err.message);
+      rig_error(RIG_EXIT_FAIL, "slip %g: %s", s.vals[k], err.message);
       goto done;
     }
   /* Mohr-Coulomb's limit of the thrust: c A + W tan(phi), A the contact
@@ -297,42 +327,36 @@ int rig_cmd_dynamic_soil(int argc, char **argv) {
   skog_tyre_output o;
   skog_soil_tyre_info info;
   double z;
-  if (rig_soil_press_to(&sr.bin, sr.tyre, sr.r0, load, &z, &o, &info, &err) != SKOG_OK) {
+  if (rig_soil_press_to(&s.sr.bin, s.sr.tyre, s.sr.r0, load, &z, &o, &info, &err) != SKOG_OK) {
     rig_error(RIG_EXIT_FAIL, "%s", err.message);
     goto done;
   }
-  const double limit = sr.bin.cohesion * o.area_elements + load * sr.bin.tan_phi;
+  const double limit = s.sr.bin.cohesion * o.area_elements + load * s.sr.bin.tan_phi;
 
-  if (rig_outputs_open(&out, &c)) goto done;
-  have_out = 1;
-  FILE *f = out.f;
-  write_head(f, "dynamic", &c, soil);
+  if (soil_run_open(&s, "dynamic")) goto done;
+  FILE *f = s.out.f;
   fprintf(f, "#: load = %.10g N\n#: speed = %.10g m/s\n#: length = %.10g m\n#: sync_dt = %.10g s\n"
              "#: thrust_limit = %.10g N\n",
           load, speed, length, dt, limit);
   fputs("slip,slip_tyre,drawbar_pull,fz,my,sinkage,rut,compaction_resistance,hub_height,"
         "tyre_deflection\n-,-,N,N,N*m,m,m,N,m,m\n", f);
-  for (size_t k = 0; k < n; k++) {
+  for (size_t k = 0; k < s.n; k++) {
     const rig_soil_roll *r = &rows[k];
     fprintf(f, "%.10g,%.8g,%.10g,%.10g,%.10g,%.8g,%.8g,%.10g,%.10g,%.8g\n", r->slip, r->slip_tyre,
             r->fx, r->fz, r->my, r->sinkage, r->rut, r->compaction_resistance, r->hub_z, r->deflection);
   }
   FILE *g;
-  if (rig_outputs_plot(&out, &c, 900, 600, &g)) goto done;
-  if (g) plot_dynamic(g, &c, soil, rows, n, load, limit);
-  have_out = 0;
-  if ((rc = rig_outputs_commit(&out)) != 0) goto done;
-  if (!c.quiet && !out.to_stdout)
+  if (rig_outputs_plot(&s.out, &s.c, 900, 600, &g)) goto done;
+  if (g) plot_dynamic(g, &s.c, s.soil, rows, s.n, load, limit);
+  s.have_out = 0;
+  if ((rc = rig_outputs_commit(&s.out)) != 0) goto done;
+  if (!s.c.quiet && !s.out.to_stdout)
     printf("skog-rig dynamic --soil: %zu slips on %s at %g N: drawbar pull %.0f N at slip %g to %.0f N "
            "at %g (thrust limit c A + W tan(phi) %.0f N), sinkage %.1f to %.1f mm; wrote %s\n",
-           n, rig_basename(soil), load, rows[0].fx, rows[0].slip, rows[n - 1].fx, rows[n - 1].slip,
-           limit, 1000 * rows[0].sinkage, 1000 * rows[n - 1].sinkage, c.csv);
+           s.n, rig_basename(s.soil), load, rows[0].fx, rows[0].slip, rows[s.n - 1].fx, rows[s.n - 1].slip,
+           limit, 1000 * rows[0].sinkage, 1000 * rows[s.n - 1].sinkage, s.c.csv);
   rc = RIG_EXIT_OK;
 done:
-  if (have_out) rig_outputs_abandon(&out);
-  soil_rig_close(&sr);
-  free(rows);
-  free(vals);
-  rig_common_free(&c);
-  return rc;
+  soil_run_free(&s);
+  return rc < 0 ? RIG_EXIT_OK : rc;
 }
