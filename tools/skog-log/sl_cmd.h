@@ -46,6 +46,26 @@ void sl_layout_finish(sl_layout *l);
 static inline uint64_t sl_layout_column(const sl_layout *l, int f, uint64_t k) {
   return l->offset[f] + k;
 }
+/* The layout columns of one message's values as sl_walk visits them,
+ * each field's values in turn: start before the walk, then next for each
+ * value. */
+typedef struct {
+  const sl_layout *layout;
+  int field;  /* the field of the last value (-1 before the first) */
+  uint64_t k; /* its values so far */
+} sl_layout_cursor;
+static inline void sl_layout_cursor_start(sl_layout_cursor *c, const sl_layout *l) {
+  c->layout = l, c->field = -1, c->k = 0;
+}
+/* The column of the next value, one of field f. */
+static inline uint64_t sl_layout_cursor_next(sl_layout_cursor *c, const sl_field *f) {
+  int i = (int)(f - c->layout->type->fields);
+  if (i != c->field) c->field = i, c->k = 0;
+  return sl_layout_column(c->layout, i, c->k++);
+}
+/* A message (data, the whole LCM message) that decodes as the layout's
+ * type into shape and fits the layout: 1, else 0 (the scan counted it). */
+int sl_layout_takes(const sl_layout *l, const uint8_t *data, size_t len, sl_shape *shape);
 /* The field of a column, or -1; its name ("fz[3]"). */
 int sl_layout_field(const sl_layout *l, uint64_t column);
 int sl_layout_name(const sl_layout *l, uint64_t column, char *buf, size_t n);

@@ -11,10 +11,8 @@
 
 typedef struct {
   FILE *out;
-  const sl_layout *layout;
-  uint64_t next;      /* the next column to print */
-  int field;          /* the field of the last value, and its count so far */
-  uint64_t k;
+  sl_layout_cursor at;
+  uint64_t next; /* the next column to print */
 } row;
 
 /* Empty cells up to column c. */
@@ -25,12 +23,7 @@ static void pad(row *r, uint64_t c) {
 static int print_cell(void *user, uint64_t column, const sl_field *f, const sl_value *v) {
   (void)column;
   row *r = user;
-  int i = (int)(f - r->layout->type->fields);
-  if (i != r->field) {
-    r->field = i;
-    r->k = 0;
-  }
-  pad(r, sl_layout_column(r->layout, i, r->k++));
+  pad(r, sl_layout_cursor_next(&r->at, f));
   fputc(',', r->out);
   sl_print_value(r->out, v);
   r->next++;
@@ -76,12 +69,11 @@ int sl_csv(sl_ctx *ctx, const uint8_t *buf, size_t len, const char *channel) {
     if (k != SL_RECORD || !is_channel(&r, channel) || r.data_len < 8 ||
         (int64_t)sl_be64(r.data) != c->fingerprint)
       continue;
-    char why[128];
-    if (sl_walk(c->type, r.data, r.data_len, shape, NULL, NULL, why, sizeof why) != 0 ||
-        !sl_layout_fits(lay, shape))
-      continue;
+    if (!sl_layout_takes(lay, r.data, r.data_len, shape)) continue;
     fprintf(ctx->out, "%lld", (long long)r.timestamp);
-    row rw = {ctx->out, lay, 0, -1, 0};
+    row rw = {ctx->out, {0}, 0};
+    sl_layout_cursor_start(&rw.at, lay);
+    char why[128];
     sl_walk(c->type, r.data, r.data_len, NULL, print_cell, &rw, why, sizeof why);
     pad(&rw, lay->ncolumns);
     fputc('\n', ctx->out);

@@ -45,6 +45,11 @@ int sl_layout_fits(const sl_layout *l, const sl_shape *s) {
   return 1;
 }
 
+int sl_layout_takes(const sl_layout *l, const uint8_t *data, size_t len, sl_shape *shape) {
+  char why[128];
+  return sl_walk(l->type, data, len, shape, NULL, NULL, why, sizeof why) == 0 && sl_layout_fits(l, shape);
+}
+
 void sl_layout_add(sl_layout *l, const sl_shape *s) {
   if (!sl_layout_fits(l, s)) {
     l->misfit++;

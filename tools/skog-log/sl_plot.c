@@ -14,23 +14,16 @@
 #define PLOT_MAX_LINES 256
 
 typedef struct {
-  const sl_layout *layout;
-  const int32_t *slot;  /* layout column -> line, or -1 */
+  sl_layout_cursor at;
+  const int32_t *slot; /* layout column -> line, or -1 */
   double *row;
-  int field;
-  uint64_t k;
 } grab;
 
 static int grab_value(void *user, uint64_t column, const sl_field *f, const sl_value *v) {
   (void)column;
   grab *g = user;
-  int i = (int)(f - g->layout->type->fields);
-  if (i != g->field) {
-    g->field = i;
-    g->k = 0;
-  }
-  int32_t s = g->slot[sl_layout_column(g->layout, i, g->k++)];
-  if (s >= 0) g->row[s] = (v->prim == SL_FLOAT || v->prim == SL_DOUBLE) ? v->d : (double)v->i;
+  int32_t s = g->slot[sl_layout_cursor_next(&g->at, f)];
+  if (s >= 0) g->row[s] = sl_value_number(v);
   return 0;
 }
 
@@ -200,10 +193,7 @@ int sl_plot_collect(sl_ctx *ctx, const uint8_t *buf, size_t len, const char *cha
         memcmp(r.channel, channel, r.channel_len) != 0 || r.data_len < 8 ||
         (int64_t)sl_be64(r.data) != c->fingerprint)
       continue;
-    char why[128];
-    if (sl_walk(c->type, r.data, r.data_len, shape, NULL, NULL, why, sizeof why) != 0 ||
-        !sl_layout_fits(lay, shape))
-      continue;
+    if (!sl_layout_takes(lay, r.data, r.data_len, shape)) continue;
     if (pd->rows == pd->cap) {
       size_t cap = pd->cap ? 2 * pd->cap : 1024;
       double *x = realloc(pd->x, cap * sizeof *x);
@@ -218,7 +208,9 @@ int sl_plot_collect(sl_ctx *ctx, const uint8_t *buf, size_t len, const char *cha
     }
     /* A column this message lacks (a shorter array) is a gap in its line. */
     for (size_t j = 0; j < pd->ncols; j++) row[j] = NAN;
-    grab g = {lay, slot, row, -1, 0};
+    grab g = {{0}, slot, row};
+    sl_layout_cursor_start(&g.at, lay);
+    char why[128];
     sl_walk(c->type, r.data, r.data_len, NULL, grab_value, &g, why, sizeof why);
     double x;
     if (against == SL_AGAINST_DISTANCE) x = shape->dval[c->type->distance_field];

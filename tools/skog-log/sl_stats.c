@@ -21,21 +21,15 @@ typedef struct {
   const sl_layout *layout;
   acc *cols;
   uint64_t ncols;
-  int field;
-  uint64_t k;
+  sl_layout_cursor at; /* in the message being added */
 } chan_stats;
 
 static int add_value(void *user, uint64_t column, const sl_field *f, const sl_value *v) {
   (void)column;
   chan_stats *cs = user;
-  int i = (int)(f - cs->layout->type->fields);
-  if (i != cs->field) {
-    cs->field = i;
-    cs->k = 0;
-  }
-  uint64_t col = sl_layout_column(cs->layout, i, cs->k++);
+  uint64_t col = sl_layout_cursor_next(&cs->at, f);
   if (col >= cs->ncols || v->prim == SL_STRING) return 0;
-  double x = (v->prim == SL_FLOAT || v->prim == SL_DOUBLE) ? v->d : (double)v->i;
+  double x = sl_value_number(v);
   if (!isfinite(x)) return 0;
   acc *a = &cs->cols[col];
   if (a->n++ == 0) a->min = a->max = x;
@@ -99,13 +93,10 @@ int sl_stats(sl_ctx *ctx, const uint8_t *buf, size_t len, const char *channel) {
     if (k != SL_RECORD) continue; /* the scan warned */
     long ci = sl_channel_find(&tab, &r);
     if (ci < 0 || !cs[ci].layout) continue;
-    const sl_type *t = tab.ch[ci].type;
+    if (!sl_layout_takes(cs[ci].layout, r.data, r.data_len, shape)) continue;
+    sl_layout_cursor_start(&cs[ci].at, cs[ci].layout);
     char why[128];
-    if (sl_walk(t, r.data, r.data_len, shape, NULL, NULL, why, sizeof why) != 0 ||
-        !sl_layout_fits(cs[ci].layout, shape))
-      continue;
-    cs[ci].field = -1;
-    sl_walk(t, r.data, r.data_len, NULL, add_value, &cs[ci], why, sizeof why);
+    sl_walk(tab.ch[ci].type, r.data, r.data_len, NULL, add_value, &cs[ci], why, sizeof why);
   }
 
   FILE *o = ctx->out;

@@ -62,6 +62,11 @@ typedef struct {
   size_t len;
 } sl_value;
 
+/* A number's value as a double (integers and bools converted). */
+static inline double sl_value_number(const sl_value *v) {
+  return (v->prim == SL_FLOAT || v->prim == SL_DOUBLE) ? v->d : (double)v->i;
+}
+
 /* The shape of one message: how many values each field holds, the value
  * of each integer scalar (the dimensions, utime), and the column count. */
 typedef struct {
