@@ -30,10 +30,6 @@ static int print_cell(void *user, uint64_t column, const sl_field *f, const sl_v
   return 0;
 }
 
-static int is_channel(const sl_record *r, const char *name) {
-  return strlen(name) == r->channel_len && memcmp(r->channel, name, r->channel_len) == 0;
-}
-
 int sl_csv(sl_ctx *ctx, const uint8_t *buf, size_t len, const char *channel) {
   sl_channels tab;
   sl_scan_totals tot;
@@ -62,14 +58,10 @@ int sl_csv(sl_ctx *ctx, const uint8_t *buf, size_t len, const char *channel) {
   sl_log log;
   sl_log_init(&log, buf, len);
   sl_record r;
-  sl_issue is;
-  int k;
-  while ((k = sl_log_next(&log, &r, &is)) != SL_END) {
-    /* The scan warned of the file's issues already. */
-    if (k != SL_RECORD || !is_channel(&r, channel) || r.data_len < 8 ||
-        (int64_t)sl_be64(r.data) != c->fingerprint)
+  /* The scan warned of the file's issues already. */
+  while (sl_log_next_record(&log, &r)) {
+    if (!sl_record_on(&r, channel, c->fingerprint) || !sl_layout_takes(lay, r.data, r.data_len, shape))
       continue;
-    if (!sl_layout_takes(lay, r.data, r.data_len, shape)) continue;
     fprintf(ctx->out, "%lld", (long long)r.timestamp);
     row rw = {ctx->out, {0}, 0};
     sl_layout_cursor_start(&rw.at, lay);

@@ -112,6 +112,13 @@ int sl_log_next(sl_log *log, sl_record *rec, sl_issue *issue) {
   return SL_ISSUE;
 }
 
+int sl_log_next_record(sl_log *log, sl_record *rec) {
+  sl_issue is;
+  int k;
+  while ((k = sl_log_next(log, rec, &is)) == SL_ISSUE) continue;
+  return k == SL_RECORD;
+}
+
 /* Reads fd to its end, at most cap bytes (EFBIG past them), into a buffer
  * of size bytes (a regular file's length), grown by doubling when the
  * input goes on (a stream, or a file still being written). */

@@ -15,6 +15,7 @@
 
 #include <stddef.h>
 #include <stdint.h>
+#include <string.h>
 
 #define SL_LOG_MAGIC 0xEDA1DA01u
 #define SL_LOG_HEADER 28
@@ -60,6 +61,10 @@ enum { SL_END = 0, SL_RECORD = 1, SL_ISSUE = 2 };
  * final record), or SL_END. A log is read by calling it until SL_END. */
 int sl_log_next(sl_log *log, sl_record *rec, sl_issue *issue);
 
+/* The next record, past any issue (for a second pass over a log whose
+ * issues the first reported): 1 with *rec filled, 0 at the end. */
+int sl_log_next_record(sl_log *log, sl_record *rec);
+
 /* The most of a log read: a larger file, or a stream (a pipe, /dev/zero)
  * that goes on past it, is refused (EFBIG) rather than held in memory. */
 #define SL_MAX_FILE ((size_t)1 << 30)
@@ -77,6 +82,15 @@ static inline uint32_t sl_be32(const uint8_t *p) {
 }
 static inline uint64_t sl_be64(const uint8_t *p) {
   return (uint64_t)sl_be32(p) << 32 | sl_be32(p + 4);
+}
+
+/* The record is on channel (NUL-terminated) and its message starts with
+ * fingerprint. */
+static inline int sl_record_on(const sl_record *r, const char *channel, int64_t fingerprint) {
+  size_t n = 0;
+  while (channel[n]) n++;
+  return n == r->channel_len && memcmp(r->channel, channel, n) == 0 && r->data_len >= 8 &&
+         (int64_t)sl_be64(r->data) == fingerprint;
 }
 
 #endif

@@ -113,11 +113,9 @@ static void find_tyre_names(sl_ctx *ctx, const uint8_t *buf, size_t len, tyre_na
   sl_log log;
   sl_log_init(&log, buf, len);
   sl_record r;
-  sl_issue is;
-  int k;
   char why[128];
-  while ((k = sl_log_next(&log, &r, &is)) != SL_END) {
-    if (k != SL_RECORD || r.data_len < 8 || (int64_t)sl_be64(r.data) != run->fingerprint) continue;
+  while (sl_log_next_record(&log, &r)) {
+    if (r.data_len < 8 || (int64_t)sl_be64(r.data) != run->fingerprint) continue;
     tn->n = 0;
     if (sl_walk(run, r.data, r.data_len, NULL, grab_name, tn, why, sizeof why) == 0) return;
     tn->n = 0;
@@ -186,14 +184,9 @@ int sl_plot_collect(sl_ctx *ctx, const uint8_t *buf, size_t len, const char *cha
   sl_log log;
   sl_log_init(&log, buf, len);
   sl_record r;
-  sl_issue is;
-  int k;
-  while (!rc && (k = sl_log_next(&log, &r, &is)) != SL_END) {
-    if (k != SL_RECORD || strlen(channel) != r.channel_len ||
-        memcmp(r.channel, channel, r.channel_len) != 0 || r.data_len < 8 ||
-        (int64_t)sl_be64(r.data) != c->fingerprint)
+  while (!rc && sl_log_next_record(&log, &r)) {
+    if (!sl_record_on(&r, channel, c->fingerprint) || !sl_layout_takes(lay, r.data, r.data_len, shape))
       continue;
-    if (!sl_layout_takes(lay, r.data, r.data_len, shape)) continue;
     if (pd->rows == pd->cap) {
       size_t cap = pd->cap ? 2 * pd->cap : 1024;
       double *x = realloc(pd->x, cap * sizeof *x);

@@ -87,10 +87,7 @@ int sl_stats(sl_ctx *ctx, const uint8_t *buf, size_t len, const char *channel) {
   sl_log log;
   sl_log_init(&log, buf, len);
   sl_record r;
-  sl_issue is;
-  int k;
-  while (!rc && (k = sl_log_next(&log, &r, &is)) != SL_END) {
-    if (k != SL_RECORD) continue; /* the scan warned */
+  while (!rc && sl_log_next_record(&log, &r)) { /* the scan warned of the issues */
     long ci = sl_channel_find(&tab, &r);
     if (ci < 0 || !cs[ci].layout) continue;
     if (!sl_layout_takes(cs[ci].layout, r.data, r.data_len, shape)) continue;
