@@ -44,6 +44,7 @@ void skog_soil_reset(skog_soil *s) {
   s->nrec = s->rec_cap = 0;
   s->work = 0;
   s->rut_max = 0;
+  s->resets++;
 }
 
 void sk_soil_set_reference(skog_soil *s, int on) {
@@ -99,5 +100,18 @@ int skog_soil_stats_get(const skog_soil *s, skog_soil_stats *stats) {
   st.compaction_work = s->work;
   memcpy(stats, &st, size < sizeof st ? size : sizeof st);
   stats->struct_size = size;
+  return SKOG_OK;
+}
+
+int sk_soil_record_loads(sk_soil_record *rec, const sk_soil_press *load, size_t n, int append) {
+  if (!append) rec->nload = 0;
+  if (rec->nload + n > rec->load_cap) {
+    size_t cap = rec->load_cap ? 2 * rec->load_cap : 256;
+    while (cap < rec->nload + n) cap *= 2;
+    sk_soil_load *l = realloc(rec->load, cap * sizeof *l);
+    if (!l) return SKOG_ENOMEM;
+    rec->load = l, rec->load_cap = cap;
+  }
+  for (size_t k = 0; k < n; k++) rec->load[rec->nload++] = (sk_soil_load){load[k].i, load[k].j, load[k].z};
   return SKOG_OK;
 }

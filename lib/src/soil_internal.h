@@ -83,6 +83,18 @@ typedef struct {
   double z;
 } sk_soil_load;
 
+/* A node that a step on the soil will press (soil_step.c): its total
+ * sinkage Z; and, found when the step began (on the fast path), Z^n if Z
+ * passed the node's largest sinkage then (else 0), and the node itself if
+ * its tile existed then (else NULL: the press allocates it). A node's
+ * largest sinkage only grows, so Z^n is there whenever the press needs
+ * it; tiles never move, and only a reset frees them. */
+typedef struct sk_soil_press {
+  size_t i, j;
+  double z, zn;
+  sk_soil_node *node;
+} sk_soil_press;
+
 /* What the soil keeps per tyre that stepped on it (keyed by its address). */
 typedef struct {
   const void *tyre;
@@ -101,6 +113,7 @@ struct skog_soil {
   size_t nrec, rec_cap;
   double work; /* J: all tyres */
   double rut_max;
+  unsigned long resets; /* counted, so that a commit knows its begin's nodes are gone */
   /* 1: the reference path (a hash lookup for every node, each power
    * computed on its own), which the fast one is tested against
    * (tests/unit/test_soil_fast.c); set by sk_soil_set_reference */
@@ -128,21 +141,31 @@ int sk_soil_law_at(const skog_soil *s, double x, double y, double K, double *z_m
 int sk_soil_law_at_cursor(const skog_soil *s, sk_soil_cursor *c, double x, double y, double K,
                           double *z_max, double *p_max, double *z_p, double *k_u);
 
-/* One loaded element of a disc, for sk_soil_press_disc: its ground point
+/* One loaded element of a disc, for sk_soil_disc_loads: its ground point
  * and its total sinkage Z there. */
 typedef struct {
   double x, y, z;
-  double along; /* filled by sk_soil_press_disc */
+  double along; /* filled by sk_soil_disc_loads */
 } sk_soil_point;
 
-/* A disc's loaded elements (m of them, any order) press the soil: every
+/* The nodes a disc's loaded elements (m of them, any order) press: every
  * node in the disc's strip (half-width hl across the unit horizontal
  * heading h) between the first and last element (plus hs, half an
- * element's arc, at each end) takes the sinkage of the disc's profile at
- * the node, linear between neighbouring elements, as its largest sinkage
- * if it is larger, and the plastic sinkage that leaves; the compaction
- * work (virgin loading, J) is added to *work and each node loaded to rec.
- * Sorts pts. SKOG_ENOMEM when a tile cannot be had. */
+ * element's arc, at each end), with the sinkage of the disc's profile at
+ * the node, linear between neighbouring elements (or, on a grid coarser
+ * than the disc, the deepest element's nearest node), appended to the
+ * list *load of *n (room for *cap, grown with realloc). Only reads the
+ * soil; sorts pts. SKOG_ENOMEM. */
+int sk_soil_disc_loads(const skog_soil *s, sk_soil_point *pts, int m, const double h[2], double hs,
+                       double hl, sk_soil_press **load, size_t *n, size_t *cap);
+
+/* The nodes pressed in order: each takes its sinkage as its largest if it
+ * is larger, and the plastic sinkage that leaves; the compaction work
+ * (virgin loading, J) is added to *work. SKOG_ENOMEM when a tile cannot
+ * be had. */
+int sk_soil_press_loads(skog_soil *s, double K, const sk_soil_press *load, size_t n, double *work);
+
+/* Both for one disc, its loads recorded in rec (NULL: not recorded). */
 int sk_soil_press_disc(skog_soil *s, sk_soil_record *rec, double K, sk_soil_point *pts, int m,
                        const double h[2], double hs, double hl, double *work);
 
@@ -150,6 +173,9 @@ int sk_soil_press_disc(skog_soil *s, sk_soil_record *rec, double K, sk_soil_poin
 
 /* The record of tyre (created if new); NULL when out of memory. */
 sk_soil_record *sk_soil_record_of(skog_soil *s, const void *tyre);
+/* The n nodes pressed kept in rec (after those it has if append, else in
+ * their place). SKOG_ENOMEM. */
+int sk_soil_record_loads(sk_soil_record *rec, const sk_soil_press *load, size_t n, int append);
 const sk_soil_record *sk_soil_record_find(const skog_soil *s, const void *tyre);
 
 #endif

@@ -10,6 +10,7 @@
  * z_max, for the rut depth, is that of the tyre that last deepened it). */
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "soil_internal.h"
 
@@ -85,11 +86,11 @@ int sk_soil_law_at_cursor(const skog_soil *s, sk_soil_cursor *cur, double x, dou
  * stays. The fast path takes Z^(n+1) as Z Z^n from the Z^n the plastic
  * sinkage needs anyway, and the old one as z0 z0^n from the node: the same
  * to rounding; the reference computes each power on its own. */
-static inline void press(skog_soil *s, sk_soil_node *nd, double K, double Z, int reference,
-                         double *work) {
+static inline void press(skog_soil *s, sk_soil_node *nd, double K, double Z, double zn,
+                         int reference, double *work) {
   if (!(Z > nd->z_max)) return;
   const double np1 = s->p.n + 1, z0 = nd->z_max;
-  const double zn = pow(Z, s->p.n);
+  if (!(zn > 0)) zn = pow(Z, s->p.n); /* not found when the step began */
   if (!reference) {
     *work += s->dx * s->dy * K * (Z * zn - z0 * nd->zn_max) / np1;
     const double zp = Z - K * zn / s->p.k_unload;
@@ -104,29 +105,14 @@ static inline void press(skog_soil *s, sk_soil_node *nd, double K, double Z, int
   if (nd->z_p > s->rut_max) s->rut_max = nd->z_p;
 }
 
-/* Room for `more` loads in rec. */
-static int reserve(sk_soil_record *rec, size_t more) {
-  if (rec->nload + more <= rec->load_cap) return SKOG_OK;
-  size_t cap = rec->load_cap ? 2 * rec->load_cap : 256;
-  while (cap < rec->nload + more) cap *= 2;
-  sk_soil_load *l = realloc(rec->load, cap * sizeof *l);
+/* Room for `more` in a list of n with room for cap. */
+static int reserve(sk_soil_press **load, size_t n, size_t *cap, size_t more) {
+  if (n + more <= *cap) return SKOG_OK;
+  size_t c = *cap ? 2 * *cap : 256;
+  while (c < n + more) c *= 2;
+  sk_soil_press *l = realloc(*load, c * sizeof *l);
   if (!l) return SKOG_ENOMEM;
-  rec->load = l, rec->load_cap = cap;
-  return SKOG_OK;
-}
-
-/* Node (i, j) loaded to total sinkage Z, found through the cursor (NULL:
- * the hash, the reference path), and recorded in rec. */
-static int press_node(skog_soil *s, sk_soil_cursor *cur, sk_soil_record *rec, double K, size_t i,
-                      size_t j, double Z, double *work) {
-  sk_soil_node *nd = cur ? sk_soil_cursor_node(cur, i, j) : NULL;
-  if (!nd) nd = sk_soil_tiles_get_at(&s->tiles, cur, i, j);
-  if (!nd) return SKOG_ENOMEM;
-  press(s, nd, K, Z, cur == NULL, work);
-  if (rec) {
-    if (reserve(rec, 1)) return SKOG_ENOMEM;
-    rec->load[rec->nload++] = (sk_soil_load){i, j, Z};
-  }
+  *load = l, *cap = c;
   return SKOG_OK;
 }
 
@@ -171,8 +157,8 @@ static inline double profile_at(const sk_soil_point *p, int m, double a, double 
   return segment_z(p, i, a, hs, gap);
 }
 
-int sk_soil_press_disc(skog_soil *s, sk_soil_record *rec, double K, sk_soil_point *pts, int m,
-                       const double h[2], double hs, double hl, double *work) {
+int sk_soil_disc_loads(const skog_soil *s, sk_soil_point *pts, int m, const double h[2], double hs,
+                       double hl, sk_soil_press **load_list, size_t *n, size_t *cap) {
   if (m <= 0) return SKOG_OK;
   /* the strip's line: along the heading through the elements' mean */
   double cx = 0, cy = 0, lo = INFINITY, hi = -INFINITY;
@@ -201,20 +187,19 @@ int sk_soil_press_disc(skog_soil *s, sk_soil_record *rec, double K, sk_soil_poin
   double v0 = fmax(0, ceil((cy + ymin - s->y0) / s->dy));
   double v1 = fmin((double)s->ny - 1, floor((cy + ymax - s->y0) / s->dy));
   const double gap = 6.0 * hs; /* three elements' arcs: not one contact patch */
-  int inside = 0;
-  sk_soil_cursor cursor = SK_SOIL_CURSOR_INIT, *cur = s->reference ? NULL : &cursor;
+  const int fast = !s->reference;
+  const size_t first = *n;
   int seg = 0;
   if (u1 >= u0 && v1 >= v0) {
     const size_t i0 = (size_t)u0, i1 = (size_t)u1, j0 = (size_t)v0, j1 = (size_t)v1;
     /* every node of the box may be loaded: room for them all at once */
-    if (rec && reserve(rec, (i1 - i0 + 1) * (j1 - j0 + 1))) return SKOG_ENOMEM;
-    /* In locals: the stores below (nodes, loads, the work) are doubles
-     * too, and would have the compiler read these again at every node. */
+    if (reserve(load_list, *n, cap, (i1 - i0 + 1) * (j1 - j0 + 1))) return SKOG_ENOMEM;
+    /* In locals: the stores below are doubles too, and would have the
+     * compiler read these again at every node. */
     const double x0 = s->x0, dx = s->dx, h0 = h[0], h1 = h[1];
-    sk_soil_load *load = rec ? rec->load + rec->nload : NULL, *const load0 = load;
-    double w = *work;
-    int rc = SKOG_OK;
-    for (size_t j = j0; j <= j1 && rc == SKOG_OK; j++) {
+    sk_soil_cursor cursor = SK_SOIL_CURSOR_INIT;
+    sk_soil_press *load = *load_list + *n;
+    for (size_t j = j0; j <= j1; j++) {
       const double py = s->y0 + (double)j * s->dy - cy;
       double u = u0; /* i as a double, counted along (exact) */
       for (size_t i = i0; i <= i1; i++, u++) {
@@ -222,30 +207,58 @@ int sk_soil_press_disc(skog_soil *s, sk_soil_record *rec, double K, sk_soil_poin
         const double along = px * h0 + py * h1, across = -px * h1 + py * h0;
         if (fabs(across) > hl) continue;
         double Z;
-        if (cur && m > 1 && pts[seg].along < along && along <= pts[seg + 1].along) {
+        if (fast && m > 1 && pts[seg].along < along && along <= pts[seg + 1].along) {
           Z = segment_z(pts, seg, along, hs, gap); /* the last node's segment holds it */
         } else {
-          if (!cur) seg = 0;
+          if (!fast) seg = 0;
           Z = profile_at(pts, m, along, lo, hi, hs, gap, &seg);
         }
         if (!(Z > 0)) continue;
-        sk_soil_node *nd = cur ? sk_soil_cursor_node(cur, i, j) : NULL;
-        if (!nd && !(nd = sk_soil_tiles_get_at(&s->tiles, cur, i, j))) {
-          rc = SKOG_ENOMEM;
-          break;
-        }
-        press(s, nd, K, Z, cur == NULL, &w);
-        if (load) *load++ = (sk_soil_load){i, j, Z};
-        inside = 1;
+        /* what the press will need of the node, found now: it only reads */
+        sk_soil_press *l = load++;
+        *l = (sk_soil_press){i, j, Z, 0, NULL};
+        if (!fast) continue;
+        const sk_soil_node *nd;
+        if (!sk_soil_cursor_find(&cursor, i, j, &nd))
+          nd = sk_soil_tiles_find_at(&s->tiles, &cursor, i, j);
+        l->node = (sk_soil_node *)nd; /* the soil's own: the press writes it */
+        if (!nd || Z > nd->z_max) l->zn = pow(Z, s->p.n);
       }
     }
-    if (rec) rec->nload += (size_t)(load - load0);
-    *work = w;
-    if (rc != SKOG_OK) return rc;
+    *n = (size_t)(load - *load_list);
   }
   /* a grid coarser than the disc: its deepest element's nearest node */
   size_t i, j;
-  if (!inside && sk_soil_nearest_node(s, dx_deep, dy_deep, &i, &j))
-    return press_node(s, cur, rec, K, i, j, z_deep, work);
+  if (*n == first && sk_soil_nearest_node(s, dx_deep, dy_deep, &i, &j)) {
+    if (reserve(load_list, *n, cap, 1)) return SKOG_ENOMEM;
+    (*load_list)[(*n)++] = (sk_soil_press){i, j, z_deep, 0, NULL};
+  }
   return SKOG_OK;
+}
+
+int sk_soil_press_loads(skog_soil *s, double K, const sk_soil_press *load, size_t n, double *work) {
+  sk_soil_cursor cursor = SK_SOIL_CURSOR_INIT, *cur = s->reference ? NULL : &cursor;
+  double w = *work; /* a local: the node stores would have it read again */
+  int rc = SKOG_OK;
+  for (size_t k = 0; k < n; k++) {
+    sk_soil_node *nd = load[k].node;
+    if (!nd && !(nd = sk_soil_tiles_get_at(&s->tiles, cur, load[k].i, load[k].j))) {
+      rc = SKOG_ENOMEM;
+      break;
+    }
+    press(s, nd, K, load[k].z, load[k].zn, cur == NULL, &w);
+  }
+  *work = w;
+  return rc;
+}
+
+int sk_soil_press_disc(skog_soil *s, sk_soil_record *rec, double K, sk_soil_point *pts, int m,
+                       const double h[2], double hs, double hl, double *work) {
+  sk_soil_press *load = NULL;
+  size_t n = 0, cap = 0;
+  int rc = sk_soil_disc_loads(s, pts, m, h, hs, hl, &load, &n, &cap);
+  if (rc == SKOG_OK) rc = sk_soil_press_loads(s, K, load, n, work);
+  if (rc == SKOG_OK && rec) rc = sk_soil_record_loads(rec, load, n, 1);
+  free(load);
+  return rc;
 }

@@ -133,6 +133,7 @@ void skog_tyre_reset(skog_tyre *t) {
   memset(&t->frame, 0, sizeof t->frame);
   t->ncontact = 0;
   t->stepped = 0;
+  t->soil_pending.soil = NULL;
 }
 
 void skog_tyre_free(skog_tyre *t) {
@@ -147,6 +148,7 @@ void skog_tyre_free(skog_tyre *t) {
   free(t->defl);
   free(t->contact_of);
   free(t->contact);
+  free(t->soil_pending.load);
   free(t->dres);
   free(t->gap);
   free(t->ring_d);
@@ -284,6 +286,7 @@ static void fill_output(skog_tyre *t, const sk_wheel_frame *f, skog_tyre_output 
  * rule), the element forces, slip and friction, the output. */
 static int step(skog_tyre *t, const skog_terrain *terrain, const sk_tyre_hook *hook,
                 const skog_wheel_state *wheel_in, double dt, skog_tyre_output *o) {
+  if (t) t->soil_pending.soil = NULL; /* a step begun on a soil and not taken in is gone */
   if (!t || !terrain || !wheel_in) return SKOG_EINVAL;
   if (wheel_in->struct_size < sizeof(size_t)) return SKOG_EINVAL;
   /* Read no more than the caller's struct holds. */

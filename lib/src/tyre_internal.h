@@ -13,6 +13,8 @@
 #include "skog/tyre.h"
 #include "tyre_params.h"
 
+struct sk_soil_press;
+
 /* The wheel in the step's frames (model.md §1). */
 typedef struct {
   double c[3];     /* wheel centre */
@@ -127,6 +129,18 @@ struct skog_tyre {
   unsigned char *ring_window_pinned; /* ne: the window's pinned flags */
   const sk_soil_law **ring_soil; /* 2 ne: the laws of one disc's elements, and of its window */
   sk_ring_stats ring_stats;  /* counts since create, for benches */
+  /* A step on a soil not yet taken into it (soil_step.c): the soil (NULL:
+   * none), the step's Bekker modulus, the distance it rolled, its deepest
+   * sinkage and elements loading the soil, and the nodes it presses
+   * (soil_internal.h). */
+  struct {
+    const void *soil;
+    double K, rolled, deepest;
+    int loaded;
+    unsigned long resets; /* the soil's resets at the begin */
+    struct sk_soil_press *load;
+    size_t nload, load_cap;
+  } soil_pending;
   int stepped;               /* a step has filled the results */
   int searched;              /* elements whose ray was searched in the last step */
 };
@@ -308,7 +322,7 @@ void sk_tyre_set_path(skog_tyre *t, int path);
 typedef struct {
   void *user;
   int (*laws)(void *user, skog_tyre *t, const sk_wheel_frame *f);
-  int (*commit)(void *user, const skog_tyre *t, const sk_wheel_frame *f, double dt);
+  int (*commit)(void *user, skog_tyre *t, const sk_wheel_frame *f, double dt);
 } sk_tyre_hook;
 
 /* skog_tyre_step with a hook (NULL: none, exactly skog_tyre_step). */

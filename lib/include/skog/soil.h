@@ -58,6 +58,25 @@ SKOG_API void skog_soil_reset(skog_soil *soil);
 SKOG_API int skog_tyre_step_soil(skog_tyre *tyre, skog_soil *soil, const skog_wheel_state *wheel,
                                  double dt, skog_tyre_output *out);
 
+/* skog_tyre_step_soil in two halves, for a host that steps several tyres
+ * on one soil on threads of its own. skog_tyre_step_soil_begin is the step
+ * over the soil as it stands, with the same output; it only reads the
+ * soil, so any number of tyres may begin at once, on different threads,
+ * while nothing changes the soil. skog_tyre_step_soil_commit then takes
+ * the begun step into the soil's state, one tyre after another (the soil's
+ * one thread at a time). A begin and its commit give what
+ * skog_tyre_step_soil gives, to the bit. Tyres that all begin before any
+ * of them commits see the soil as the round found it: where no two of
+ * them load the same nodes (the wheels of one machine), the same as
+ * skog_tyre_step_soil one tyre after another in the commits' order.
+ * Commit: SKOG_EINVAL unless the tyre's last step was a begin on this
+ * soil that succeeded and has not been committed, with no reset of the
+ * soil since (the soil must not be freed between the two). */
+SKOG_API int skog_tyre_step_soil_begin(skog_tyre *tyre, const skog_soil *soil,
+                                       const skog_wheel_state *wheel, double dt,
+                                       skog_tyre_output *out);
+SKOG_API int skog_tyre_step_soil_commit(skog_tyre *tyre, skog_soil *soil);
+
 /* The sinkage at (x, y) below the undisturbed surface, bilinear between
  * the nodes: plastic (the rut that stays) and total (plastic plus the
  * elastic part under the tyres' last steps). Either may be NULL.
