@@ -57,7 +57,7 @@ static void step_part(void *ctx, int part, int parts) {
     sk_ode_wheel *w = &ode->wheels[i];
     if (w->bad_state) continue;
     w->next = (skog_tyre_output)SKOG_TYRE_OUTPUT_INIT;
-    w->rc = ode->soil ? skog_tyre_step_soil(w->tyre, ode->soil, &w->ws, ode->dt, &w->next)
+    w->rc = ode->soil ? skog_tyre_step_soil_begin(w->tyre, ode->soil, &w->ws, ode->dt, &w->next)
                       : skog_tyre_step(w->tyre, ode->terrain, &w->ws, ode->dt, &w->next);
   }
 }
@@ -78,11 +78,18 @@ int sk_ode_step(skog_ode *ode, double dt) {
     if (!read_wheel_state(w, &w->ws, &w->bad_state) && !w->bad_state) w->bad_state = "state";
   }
   ode->dt = dt;
-  /* A soil's state is shared by its tyres: one after another, in order. */
-  if (ode->pool && !ode->soil)
+  if (ode->pool)
     sk_ode_pool_run(ode->pool);
   else
     step_part(ode, 0, 1);
+  /* On a soil the tyres above only began their steps, each on the soil as
+   * this step found it (whatever the threads); its state is shared, so the
+   * steps are taken into it here, one after another, in the wheels' order. */
+  if (ode->soil)
+    for (int i = 0; i < ode->count; i++) {
+      sk_ode_wheel *w = &ode->wheels[i];
+      if (!w->bad_state && w->rc == SKOG_OK) w->rc = skog_tyre_step_soil_commit(w->tyre, ode->soil);
+    }
 
   int first_rc = SKOG_OK;
   for (int i = 0; i < ode->count; i++) {

@@ -113,9 +113,11 @@ typedef struct {
 
   /* The tyres step on soil (skog_tyre_step_soil) instead of the
    * instance's terrain; NULL: back to the terrain. The soil stays the
-   * host's and must outlive its use here. A soil has state, so its tyres
-   * are stepped one after another in the order of attachment, whatever
-   * set_threads asked: the run is the same on any number of threads. */
+   * host's and must outlive its use here. A soil has state: each step
+   * its tyres begin on the soil as the step found it (on set_threads'
+   * threads), then their steps are taken into it one after another in
+   * the order of attachment (skog_tyre_step_soil_begin and _commit), so
+   * the run is the same on any number of threads. */
   int (*set_soil)(skog_ode *ode, skog_soil *soil, skog_error *err);
 
   /* What the soil knows of a wheel's tyre (sinkage, compaction

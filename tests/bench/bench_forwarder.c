@@ -170,6 +170,21 @@ int main(void) {
              sizeof(sk_soil_node), sizeof(sk_soil_node) * nodes,
              soft.soil.state_bytes ? (double)(sizeof(sk_soil_node) * nodes) / (double)soft.soil.state_bytes : 0);
     }
+    /* The same two on two threads: on soil each wheel's step begins on
+     * the pool's threads and only the presses go one after another
+     * (skog_tyre_step_soil_begin / _commit); the results are the same. */
+    figures hard2, soft2;
+    bench_soil = NULL;
+    if (!rc && !(rc = run(track, SIM_CONTACT_SKOG, SIM_SOLVER_STEP, 2, 3.0, 2, &hard2)))
+      show("laden (12 t), hard ground, 2 threads", &hard2);
+    bench_soil = FORWARDER_TOP "/soils/forest_till_assumed.soil";
+    if (!rc && !(rc = run(track, SIM_CONTACT_SKOG, SIM_SOLVER_STEP, 2, 3.0, 2, &soft2))) {
+      show("laden (12 t), forest soil, 2 threads", &soft2);
+      printf("  2 threads against 1: soft ground %.2fx the speed (tyres %.2fx), hard ground %.2fx; "
+             "soft / hard on 2 threads %.2fx the wall time per step\n",
+             soft.us_total / soft2.us_total, soft.us_tyre / soft2.us_tyre,
+             hard.us_total / hard2.us_total, soft2.us_total / hard2.us_total);
+    }
     bench_payload = 0, bench_soil = NULL;
   }
   if (made[0]) unlink(made);
