@@ -10,7 +10,6 @@
  * z_max, for the rut depth, is that of the tyre that last deepened it). */
 #include <math.h>
 #include <stdlib.h>
-#include <string.h>
 
 #include "soil_internal.h"
 
