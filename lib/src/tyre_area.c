@@ -1,5 +1,7 @@
 /* Contact area (model.md §11): the flat-ground super-ellipse of (37)-(39)
  * and the element count of (40)-(42). */
+#define _DEFAULT_SOURCE /* lgamma_r: lgamma writes the sign to a global (signgam),
+                         * a data race when tyres step on threads */
 #include <math.h>
 
 #include "tyre_internal.h"
@@ -8,7 +10,8 @@ double sk_superellipse_area(double a, double b, double n) {
   if (!(a > 0 && b > 0 && n > 0)) return 0;
   /* 4ab G(1+1/n)^2 / G(1+2/n), through lgamma so that a large n cannot
    * overflow: the ratio tends to 1 (the rectangle). */
-  double g = exp(2.0 * lgamma(1.0 + 1.0 / n) - lgamma(1.0 + 2.0 / n));
+  int sign;
+  double g = exp(2.0 * lgamma_r(1.0 + 1.0 / n, &sign) - lgamma_r(1.0 + 2.0 / n, &sign));
   return 4.0 * a * b * g;
 }
 
