@@ -14,8 +14,21 @@
 
 #include "ode_instance.h"
 
-/* Spins before sleeping: about a millisecond at a few ns a load. */
+/* Spins before sleeping: 200 000 pauses, 2.4 ms here (12 ns a pause),
+ * longer than the part of a step between two rounds (ODE's step, and on
+ * soft ground the presses: some 150 us), so that a worker is not put to
+ * sleep and woken every step. Without the pause the same count of bare
+ * loads lasted less than that on soft ground: skog-sim laden on the soil,
+ * 5 m on 2 threads, made 9 300-10 800 context switches and its tyres took
+ * 343-383 us a step, against 90-113 and 257-292 us with it. */
 #define SK_ODE_SPIN 200000L
+
+/* A hint to the processor that this is a spin-wait. */
+static inline void spin_pause(void) {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
+}
 
 struct sk_ode_pool {
   pthread_mutex_t lock;
@@ -41,8 +54,7 @@ static void *worker(void *p) {
   sk_ode_pool *pool = arg.pool;
   unsigned long seen = 0;
   for (;;) {
-    for (long spin = 0; spin < SK_ODE_SPIN && atomic_load(&pool->round) == seen; spin++) {
-    }
+    for (long spin = 0; spin < SK_ODE_SPIN && atomic_load(&pool->round) == seen; spin++) spin_pause();
     pthread_mutex_lock(&pool->lock);
     while (!pool->stop && atomic_load(&pool->round) == seen) pthread_cond_wait(&pool->go, &pool->lock);
     int stop = pool->stop;
@@ -99,8 +111,7 @@ void sk_ode_pool_run(sk_ode_pool *pool) {
   pthread_cond_broadcast(&pool->go);
   pthread_mutex_unlock(&pool->lock);
   pool->work(pool->ctx, 0, pool->parts);
-  for (long spin = 0; spin < SK_ODE_SPIN && atomic_load(&pool->pending) > 0; spin++) {
-  }
+  for (long spin = 0; spin < SK_ODE_SPIN && atomic_load(&pool->pending) > 0; spin++) spin_pause();
   pthread_mutex_lock(&pool->lock);
   while (atomic_load(&pool->pending) > 0) pthread_cond_wait(&pool->done, &pool->lock);
   pthread_mutex_unlock(&pool->lock);

@@ -109,7 +109,11 @@ $(BUILD)/bench/bench_forwarder: tests/bench/bench_forwarder.c $(SKOG_SIM_CORE_OB
 SOIL_DEMO_SOIL := soils/forest_till_assumed.soil
 SOIL_DEMO_300  := --tyre-set INFLATION_PRESSURE=300000 --tyre-set K1=39700 --tyre-set K2=294000 \
                   --tyre-set K_INTERRADIAL=29800 --tyre-set C_RADIAL=240
-SOIL_DEMO_RUN   = $(FORWARDER_RUN) --payload $(FORWARDER_PAYLOAD) --distance 15 --soil $(SOIL_DEMO_SOIL)
+# The two runs side by side, one thread each: on two cores that ends
+# sooner than each after the other on two threads (7.2 s against 11.0 s
+# measured), and two threads each side by side would share the cores with
+# the workers' spin-waits (8.5 s).
+SOIL_DEMO_RUN   = $(FORWARDER_RUN) --threads 1 --payload $(FORWARDER_PAYLOAD) --distance 15 --soil $(SOIL_DEMO_SOIL)
 .PHONY: run-soil-demo
 run-soil-demo: $(SKOG_SIM) $(SKOG_SIM_PLUGIN) $(FORWARDER_TRACK)
 	@echo "== soft ground: Valmet 840 with $(FORWARDER_PAYLOAD) kg on $(SOIL_DEMO_SOIL) over $(FORWARDER_TRACK), 100 and 300 kPa"
