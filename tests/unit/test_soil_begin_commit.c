@@ -59,29 +59,9 @@ static int same_output(const skog_tyre_output *a, const skog_tyre_output *b) {
   return !memcmp(a, b, sizeof *a);
 }
 
-typedef struct {
-  const skog_soil *other;
-  long nodes, differ;
-} cmp_ctx;
-
-static void compare_tile(void *user, const sk_soil_tile *t) {
-  cmp_ctx *c = user;
-  for (size_t k = 0; k < SK_SOIL_TILE * SK_SOIL_TILE; k++) {
-    const sk_soil_node *a = &t->node[k];
-    size_t i = t->ti * SK_SOIL_TILE + k % SK_SOIL_TILE, j = t->tj * SK_SOIL_TILE + k / SK_SOIL_TILE;
-    const sk_soil_node *b = sk_soil_tiles_find(&c->other->tiles, i, j);
-    sk_soil_node zero = {0};
-    if (!b) b = &zero;
-    if (a->z_max > 0) c->nodes++;
-    if (memcmp(a, b, sizeof *a)) c->differ++;
-  }
-}
-
 /* Every node of a in b and of b in a, to the bit; the nodes touched. */
 static long same_soils(const skog_soil *a, const skog_soil *b) {
-  cmp_ctx ab = {b, 0, 0}, ba = {a, 0, 0};
-  sk_soil_tiles_each(&a->tiles, compare_tile, &ab);
-  sk_soil_tiles_each(&b->tiles, compare_tile, &ba);
+  soil_node_diff ab = soil_diff(a, b), ba = soil_diff(b, a);
   assert_int_equal(ab.differ, 0);
   assert_int_equal(ba.differ, 0);
   skog_soil_stats sa = SKOG_SOIL_STATS_INIT, sb = SKOG_SOIL_STATS_INIT;

@@ -53,25 +53,6 @@ static void roll(run *r, int reference) {
   }
 }
 
-typedef struct {
-  const skog_soil *other;
-  long nodes, differ;
-} cmp_ctx;
-
-static void compare_tile(void *user, const sk_soil_tile *t) {
-  cmp_ctx *c = user;
-  for (size_t k = 0; k < SK_SOIL_TILE * SK_SOIL_TILE; k++) {
-    const sk_soil_node *a = &t->node[k];
-    size_t i = t->ti * SK_SOIL_TILE + k % SK_SOIL_TILE, j = t->tj * SK_SOIL_TILE + k / SK_SOIL_TILE;
-    const sk_soil_node *b = sk_soil_tiles_find(&c->other->tiles, i, j);
-    sk_soil_node zero = {0};
-    if (!b) b = &zero;
-    if (a->z_max > 0) c->nodes++;
-    if (memcmp(&a->z_max, &b->z_max, sizeof a->z_max) || memcmp(&a->z_p, &b->z_p, sizeof a->z_p))
-      c->differ++;
-  }
-}
-
 static void fast_path_matches_reference(void **state) {
   (void)state;
   skog_terrain *base = grid_of(bumps, NULL, 501, 301, -1.0, -1.5, 0.01, 0.8);
@@ -82,9 +63,7 @@ static void fast_path_matches_reference(void **state) {
   assert_int_equal(ref.n, fast.n);
   for (int k = 0; k < ref.n; k++)
     if (memcmp(&ref.fz[k], &fast.fz[k], sizeof ref.fz[k])) fail_msg("fz differs at step %d", k);
-  cmp_ctx a = {fast.s, 0, 0}, b = {ref.s, 0, 0};
-  sk_soil_tiles_each(&ref.s->tiles, compare_tile, &a);
-  sk_soil_tiles_each(&fast.s->tiles, compare_tile, &b);
+  soil_node_diff a = soil_diff(ref.s, fast.s), b = soil_diff(fast.s, ref.s);
   skog_soil_stats sr = SKOG_SOIL_STATS_INIT, sf = SKOG_SOIL_STATS_INIT;
   skog_soil_stats_get(ref.s, &sr);
   skog_soil_stats_get(fast.s, &sf);

@@ -54,6 +54,34 @@ static inline skog_soil *soil_over(const skog_terrain *base, const char *name) {
   return s;
 }
 
+/* Every node of soil a against the same node of b (an untouched one is
+ * all zero): z_max and z_p to the bit. Counts the nodes a has touched
+ * and those that differ. */
+typedef struct {
+  const skog_soil *other;
+  long nodes, differ;
+} soil_node_diff;
+
+static inline void soil_tile_diff(void *user, const sk_soil_tile *t) {
+  soil_node_diff *c = user;
+  for (size_t k = 0; k < SK_SOIL_TILE * SK_SOIL_TILE; k++) {
+    const sk_soil_node *a = &t->node[k];
+    size_t i = t->ti * SK_SOIL_TILE + k % SK_SOIL_TILE, j = t->tj * SK_SOIL_TILE + k / SK_SOIL_TILE;
+    const sk_soil_node *b = sk_soil_tiles_find(&c->other->tiles, i, j);
+    sk_soil_node zero = {0};
+    if (!b) b = &zero;
+    if (a->z_max > 0) c->nodes++;
+    if (memcmp(&a->z_max, &b->z_max, sizeof a->z_max) || memcmp(&a->z_p, &b->z_p, sizeof a->z_p))
+      c->differ++;
+  }
+}
+
+static inline soil_node_diff soil_diff(const skog_soil *a, const skog_soil *b) {
+  soil_node_diff d = {b, 0, 0};
+  sk_soil_tiles_each(&a->tiles, soil_tile_diff, &d);
+  return d;
+}
+
 static inline skog_tyre *tyre_file(const char *rel) {
   char path[512];
   skog_tyre_params *p = NULL;
