@@ -6,7 +6,10 @@
 # - docs/examples/tyre_host.c on flat ground: a free-rolling wheel carries
 #   its weight with no slip; on track 5 near it;
 # - the spin sign the docs state: the same host with the spin held at the
-#   opposite sign brakes with slip below -1 (tyre.h, docs/embedding.md).
+#   opposite sign brakes with slip below -1 (tyre.h, docs/embedding.md);
+# - docs/examples/soil_threads.c: two tyres on one soil begun on two threads
+#   give what one after the other gives, to the bit (docs/soil.md), with
+#   loads near the wheels' and a rut inside the soil's depth.
 set -eu
 top=$(cd "$(dirname "$0")/../.." && pwd)
 build=${BUILD:-$top/build}
@@ -48,4 +51,14 @@ compile "$scratch/wrong.c" "$scratch/wrong"
 wrong=$("$scratch/wrong")
 echo "tyre_host, spin held at the wrong sign: $wrong"
 echo "$wrong" | awk '{ if ($16 > -1 || $12 > -0.3 * $5) { print "FAIL: slip " $16 ", Fx " $12; exit 1 } }'
-echo "ok: README and docs/examples/tyre_host.c"
+# Two tyres on one soil, begun on two threads and committed in order,
+# against the same two stepped one after the other: the same to the bit.
+cc -std=c11 -Wall -Wextra -Werror -Ilib/include docs/examples/soil_threads.c -o "$scratch/soil_threads" \
+  "$build/lib/libskog.a" -lccd -lm -lpthread
+soil=$("$scratch/soil_threads" "$tyre" soils/forest_till_assumed.soil "$track") ||
+  fail "soil_threads: $soil"
+echo "soil_threads: $soil"
+echo "$soil" | awk '{ if ($5 < 0.85 * $11 || $5 > 1.15 * $11 || $8 < 0.85 * $11 || $8 > 1.15 * $11) {
+    print "FAIL: mean loads " $5 " and " $8 " against " $11; exit 1 }
+  if (!($16 > 0.001 && $16 < 0.4)) { print "FAIL: rut depth " $16; exit 1 } }'
+echo "ok: README, docs/examples/tyre_host.c and soil_threads.c"

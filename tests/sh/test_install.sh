@@ -31,7 +31,7 @@ for f in include/skog/skog.h include/skog/terrain.h include/skog/tyre.h include/
          share/skog/machines/valmet840.machine share/skog/tyres/forestry_600_55_26.5_100kPa.tir \
          share/skog/tracks/track5.grid share/skog/examples/tyre_host.c \
          share/skog/examples/example_host.c share/skog/examples/ode_heightfield.c \
-         share/skog/examples/telemetry_publish.c; do
+         share/skog/examples/telemetry_publish.c share/skog/examples/soil_threads.c; do
   [ -e "$stage/$f" ] || fail "$f not installed"
 done
 [ -L "$stage/lib/libskog.so.$major" ] || fail "libskog.so.$major is not a link"
@@ -61,6 +61,14 @@ echo "tyre host: $out"
 echo "$out" | awk '{ fz = $5; w = $8; s = $16;
   if (fz < 0.95 * w || fz > 1.05 * w) { print "FAIL: mean Fz " fz " against weight " w; exit 1 }
   if (s < -0.02 || s > 0.02) { print "FAIL: mean slip " s " of a free-rolling wheel"; exit 1 } }'
+
+# 1b. Two tyres on an installed soil, begun on two threads (docs/soil.md).
+# shellcheck disable=SC2046
+cc -std=c11 -Wall -Wextra -Werror "$ex/soil_threads.c" -o soil_threads $(pc --cflags --libs skog) -lpthread -lm
+out=$(./soil_threads "$root/share/skog/tyres/forestry_600_55_26.5_100kPa.tir" \
+  "$root/share/skog/soils/forest_till_assumed.soil" "$root/share/skog/tracks/track5.grid") ||
+  fail "soil_threads: $out"
+echo "soil threads: $out"
 
 # 2. The ODE host, loading the installed plug-in by the path skog-ode.pc gives.
 # shellcheck disable=SC2046
