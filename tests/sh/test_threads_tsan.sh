@@ -14,7 +14,11 @@ cc=${CC:-cc}
   -I"$top/lib/src" "$top"/lib/src/*.c "$top"/lib/src/text/*.c \
   "$top/tests/unit/test_soil_begin_commit.c" -o "$out/test_soil_begin_commit" \
   -lcmocka -lccd -lm -lpthread
-SKOG_SOURCE_DIR=$top TSAN_OPTIONS=halt_on_error=1:exitcode=66 "$out/test_soil_begin_commit" \
+# Without address randomisation where setarch can turn it off: some
+# kernels randomise more bits than ThreadSanitizer's memory layout allows.
+norand=
+setarch "$(uname -m)" -R true 2>/dev/null && norand="setarch $(uname -m) -R"
+SKOG_SOURCE_DIR=$top TSAN_OPTIONS=halt_on_error=1:exitcode=66 $norand "$out/test_soil_begin_commit" \
   >"$out/test_soil_begin_commit.log" 2>&1 || {
   grep -A12 'WARNING: ThreadSanitizer' "$out/test_soil_begin_commit.log" | head -30
   tail -5 "$out/test_soil_begin_commit.log"
