@@ -9,6 +9,7 @@
  * thread takes, so both sides spin for a while on the round and the
  * pending count (atomics) before they sleep on the condition variables. */
 #include <pthread.h>
+#include <sched.h>
 #include <stdatomic.h>
 #include <stdlib.h>
 
@@ -20,14 +21,20 @@
  * sleep and woken every step. Without the pause the same count of bare
  * loads lasted less than that on soft ground: skog-sim laden on the soil,
  * 5 m on 2 threads, made 9 300-10 800 context switches and its tyres took
- * 343-383 us a step, against 90-113 and 257-292 us with it. */
+ * 343-383 us a step, against 90-113 and 257-292 us with it. A spin that
+ * never gave way was ruinous with more threads than cores: on 3 threads
+ * (2 cores) the same run's tyres took 3 419-3 690 us a step; yielding
+ * every 256th turn, 292-409 us (and 235-305 us on 2 threads). */
 #define SK_ODE_SPIN 200000L
 
-/* A hint to the processor that this is a spin-wait. */
-static inline void spin_pause(void) {
+/* One turn of a spin-wait: a hint to the processor, and every 256th turn
+ * the core to any other thread that is ready (more threads than cores: the
+ * one waited for may be it). */
+static inline void spin_pause(long turn) {
 #if defined(__x86_64__) || defined(__i386__)
   __builtin_ia32_pause();
 #endif
+  if ((turn & 255) == 255) sched_yield();
 }
 
 struct sk_ode_pool {
@@ -54,7 +61,7 @@ static void *worker(void *p) {
   sk_ode_pool *pool = arg.pool;
   unsigned long seen = 0;
   for (;;) {
-    for (long spin = 0; spin < SK_ODE_SPIN && atomic_load(&pool->round) == seen; spin++) spin_pause();
+    for (long spin = 0; spin < SK_ODE_SPIN && atomic_load(&pool->round) == seen; spin++) spin_pause(spin);
     pthread_mutex_lock(&pool->lock);
     while (!pool->stop && atomic_load(&pool->round) == seen) pthread_cond_wait(&pool->go, &pool->lock);
     int stop = pool->stop;
@@ -111,7 +118,7 @@ void sk_ode_pool_run(sk_ode_pool *pool) {
   pthread_cond_broadcast(&pool->go);
   pthread_mutex_unlock(&pool->lock);
   pool->work(pool->ctx, 0, pool->parts);
-  for (long spin = 0; spin < SK_ODE_SPIN && atomic_load(&pool->pending) > 0; spin++) spin_pause();
+  for (long spin = 0; spin < SK_ODE_SPIN && atomic_load(&pool->pending) > 0; spin++) spin_pause(spin);
   pthread_mutex_lock(&pool->lock);
   while (atomic_load(&pool->pending) > 0) pthread_cond_wait(&pool->done, &pool->lock);
   pthread_mutex_unlock(&pool->lock);
