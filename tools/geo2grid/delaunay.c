@@ -31,7 +31,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include <libqhull_r/qhull_ra.h>
 
@@ -39,7 +38,6 @@
 
 #define TILE_POINTS 3000
 #define TILED_FROM 40000 /* below this one Qhull run is as fast */
-#define MAX_THREADS 8
 #define HULL_BAND 4 /* the hull band's width, in first margins */
 
 /* A growing list of triangles (global vertex ids). */
@@ -418,20 +416,6 @@ static void *hull_candidates(void *arg) {
   return NULL;
 }
 
-#define HULL_MAX_THREADS 8
-
-/* fn on every share, on threads when the survey is large. */
-static void hull_pass(void *(*fn)(void *), hull_share *s, int n) {
-  pthread_t th[HULL_MAX_THREADS];
-  int started[HULL_MAX_THREADS] = {0};
-  for (int k = 1; k < n; k++) started[k] = pthread_create(&th[k], NULL, fn, &s[k]) == 0;
-  fn(&s[0]);
-  for (int k = 1; k < n; k++) {
-    if (started[k]) pthread_join(th[k], NULL);
-    else fn(&s[k]);
-  }
-}
-
 /* The convex hull, counter-clockwise and closed (h[k-1] == h[0]), or
  * NULL when out of memory. Points inside the octagon of the extremes in
  * eight directions cannot be on the hull (Akl and Toussaint), so only the
@@ -440,16 +424,15 @@ static void hull_pass(void *(*fn)(void *), hull_share *s, int n) {
  * processor (shares in order: the first extreme of each direction, and
  * the points outside in order, as one pass finds them). */
 g2g_point *g2g_convex_hull(const g2g_mesh *m, size_t *count) {
-  long cpus = m->npts < 200000 ? 1 : sysconf(_SC_NPROCESSORS_ONLN);
-  int nthreads = cpus < 1 ? 1 : cpus > HULL_MAX_THREADS ? HULL_MAX_THREADS : (int)cpus;
-  hull_share s[HULL_MAX_THREADS];
+  int nthreads = m->npts < 200000 ? 1 : g2g_thread_count();
+  hull_share s[G2G_MAX_THREADS];
   memset(s, 0, sizeof s);
   for (int k = 0; k < nthreads; k++) {
     s[k].m = m;
     s[k].a = m->npts * (size_t)k / (size_t)nthreads;
     s[k].b = m->npts * (size_t)(k + 1) / (size_t)nthreads;
   }
-  hull_pass(hull_extremes, s, nthreads);
+  g2g_on_threads(hull_extremes, s, sizeof *s, nthreads);
   size_t ext[8] = {0};
   for (int t = 0; t < nthreads; t++)
     for (int k = 0; k < 8 && s[t].a < s[t].b; k++) {
@@ -458,7 +441,7 @@ g2g_point *g2g_convex_hull(const g2g_mesh *m, size_t *count) {
         ext[k] = s[t].ext[k];
     }
   for (int k = 0; k < nthreads; k++) s[k].oct = ext;
-  hull_pass(hull_candidates, s, nthreads);
+  g2g_on_threads(hull_candidates, s, sizeof *s, nthreads);
   size_t n = 0;
   int oom = 0;
   for (int k = 0; k < nthreads; k++) {
@@ -617,14 +600,7 @@ static int tiled(g2g_mesh *m, g2g_topology *topo, g2g_diag *d) {
   for (size_t t = nt; t > 0; t--) w.start[t] = w.start[t - 1];
   w.start[0] = 0;
   pthread_mutex_init(&w.lock, NULL);
-  long cpus = sysconf(_SC_NPROCESSORS_ONLN);
-  int nthreads = cpus < 1 ? 1 : cpus > MAX_THREADS ? MAX_THREADS : (int)cpus;
-  pthread_t th[MAX_THREADS];
-  int started = 0;
-  for (int k = 1; k < nthreads; k++)
-    if (pthread_create(&th[k], NULL, worker, &w) == 0) started++;
-  worker(&w);
-  for (int k = 1; k <= started; k++) pthread_join(th[k], NULL);
+  g2g_on_threads(worker, &w, 0, g2g_thread_count());
   pthread_mutex_destroy(&w.lock);
   if (w.error) {
     g2g_fail(d, "%s", w.err);

@@ -58,6 +58,15 @@ void g2g_mesh_free(g2g_mesh *m);
 int g2g_mesh_add_point(g2g_mesh *m, double x, double y, double z, double mu);
 int g2g_mesh_add_tri(g2g_mesh *m, uint32_t a, uint32_t b, uint32_t c, double mu);
 
+/* geo2grid's parallel passes: on as many threads as there are
+ * processors, up to G2G_MAX_THREADS. g2g_on_threads runs fn(jobs + k size)
+ * for k < n (n <= G2G_MAX_THREADS), k > 0 on threads of their own and 0
+ * on this one, and returns when all are done; a job whose thread cannot be
+ * started runs here. size 0: every thread the same job (a shared queue). */
+#define G2G_MAX_THREADS 8
+int g2g_thread_count(void);
+void g2g_on_threads(void *(*fn)(void *), void *jobs, size_t size, int n);
+
 /* How a large survey is cut into tiles of about tile_points points (the
  * whole survey's Delaunay in delaunay.c, the tiled pipeline in tiled.c):
  * the points' box, W x H, widened by a hair each side; tx x ty tiles of

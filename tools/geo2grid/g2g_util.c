@@ -3,10 +3,12 @@
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "g2g.h"
 #include "tool_number.h"
@@ -100,6 +102,24 @@ int g2g_check_point(g2g_diag *d, const char *name, size_t line, double x, double
   if (!(fabs(y) <= G2G_MAX_COORD)) return outside(d, name, line, "y", y, -G2G_MAX_COORD, G2G_MAX_COORD, " m");
   if (!(fabs(z) <= G2G_MAX_HEIGHT)) return outside(d, name, line, "z", z, -G2G_MAX_HEIGHT, G2G_MAX_HEIGHT, " m");
   return mu < 0 ? 0 : g2g_check_mu(d, name, line, mu);
+}
+
+int g2g_thread_count(void) {
+  long cpus = sysconf(_SC_NPROCESSORS_ONLN);
+  return cpus < 1 ? 1 : cpus > G2G_MAX_THREADS ? G2G_MAX_THREADS : (int)cpus;
+}
+
+void g2g_on_threads(void *(*fn)(void *), void *jobs, size_t size, int n) {
+  pthread_t th[G2G_MAX_THREADS];
+  int started[G2G_MAX_THREADS] = {0};
+  for (int k = 1; k < n; k++) started[k] = pthread_create(&th[k], NULL, fn, (char *)jobs + (size_t)k * size) == 0;
+  fn(jobs);
+  for (int k = 1; k < n; k++) {
+    if (started[k])
+      pthread_join(th[k], NULL);
+    else
+      fn((char *)jobs + (size_t)k * size);
+  }
 }
 
 int g2g_tile_layout_of(const g2g_mesh *m, size_t tile_points, g2g_tile_layout *out) {

@@ -9,11 +9,9 @@
  * to 8), each a run of whole lines after the first data line (which
  * settles the columns), straight into the points' array; the points and
  * the first error, by line, are those of reading it line by line. */
-#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "g2g_read.h"
 
@@ -139,7 +137,6 @@ static const char *strip_comment(const char *s, size_t *n) {
 /* --- in parallel ------------------------------------------------------------ */
 
 #define XYZ_PARALLEL_FROM (4u << 20) /* bytes after the first data line */
-#define XYZ_MAX_THREADS 8
 
 /* A run of whole lines [s, e), its points written from pts on. */
 typedef struct {
@@ -187,26 +184,13 @@ static void *chunk_parse(void *arg) {
   return NULL;
 }
 
-/* Runs fn on every chunk, on threads (the first on this one). */
-static void run_chunks(void *(*fn)(void *), xyz_chunk *c, int n) {
-  pthread_t th[XYZ_MAX_THREADS];
-  int started[XYZ_MAX_THREADS] = {0};
-  for (int k = 1; k < n; k++) started[k] = pthread_create(&th[k], NULL, fn, &c[k]) == 0;
-  fn(&c[0]);
-  for (int k = 1; k < n; k++) {
-    if (started[k]) pthread_join(th[k], NULL);
-    else fn(&c[k]);
-  }
-}
-
 /* The lines [pos, end) after line `line`, in parallel. 0 done, 1 not
  * taken (do them line by line), -1 on error (d). */
 static int read_parallel(const char *name, const char *pos, const char *end, size_t line,
                          const xyz_layout *lay, g2g_mesh *out, g2g_diag *d) {
-  long cpus = sysconf(_SC_NPROCESSORS_ONLN);
-  int nthreads = cpus < 2 ? 1 : cpus > XYZ_MAX_THREADS ? XYZ_MAX_THREADS : (int)cpus;
+  const int nthreads = g2g_thread_count();
   if (nthreads < 2 || (size_t)(end - pos) < XYZ_PARALLEL_FROM) return 1;
-  xyz_chunk c[XYZ_MAX_THREADS];
+  xyz_chunk c[G2G_MAX_THREADS];
   memset(c, 0, sizeof c);
   const char *a = pos;
   for (int k = 0; k < nthreads; k++) {
@@ -219,7 +203,7 @@ static int read_parallel(const char *name, const char *pos, const char *end, siz
     c[k].lay = lay;
     a = b;
   }
-  run_chunks(chunk_count, c, nthreads);
+  g2g_on_threads(chunk_count, c, sizeof *c, nthreads);
   size_t total = 0;
   for (int k = 0; k < nthreads; k++) total += c[k].lines;
   if (total > UINT32_MAX - out->npts) return 1; /* let the line by line path say where */
@@ -235,7 +219,7 @@ static int read_parallel(const char *name, const char *pos, const char *end, siz
     c[k].pts = out->pts + at;
     at += c[k].lines;
   }
-  run_chunks(chunk_parse, c, nthreads);
+  g2g_on_threads(chunk_parse, c, sizeof *c, nthreads);
   /* The runs' points one after another, up to the first bad line. */
   for (int k = 0; k < nthreads; k++) {
     if (c[k].pts != out->pts + out->npts)

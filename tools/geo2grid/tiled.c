@@ -35,7 +35,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "g2g_tiled.h"
 
@@ -43,7 +42,6 @@
 #define MARGIN_SPACINGS 8 /* the first margin, in mean spacings */
 #define MAX_ATTEMPTS 6
 #define SPACING_TILES 32  /* tiles sampled for the spacing */
-#define MAX_THREADS 8
 #define EPS_IN 1e-10      /* as rasterize.c: nodes on an edge are inside */
 
 typedef struct {
@@ -86,23 +84,6 @@ static size_t tile_index(const tiling *w, double x, double y) {
   return tile_of(y, w->y0, w->th, w->ty) * w->tx + tile_of(x, w->x0, w->tw, w->tx);
 }
 
-/* fn(jobs[k]) for k < n, on threads (the first on this one). */
-static void on_threads(void *(*fn)(void *), void *jobs, size_t size, int n) {
-  pthread_t th[MAX_THREADS];
-  int started[MAX_THREADS] = {0};
-  for (int k = 1; k < n; k++) started[k] = pthread_create(&th[k], NULL, fn, (char *)jobs + (size_t)k * size) == 0;
-  fn(jobs);
-  for (int k = 1; k < n; k++) {
-    if (started[k]) pthread_join(th[k], NULL);
-    else fn((char *)jobs + (size_t)k * size);
-  }
-}
-
-static int thread_count(void) {
-  long cpus = sysconf(_SC_NPROCESSORS_ONLN);
-  return cpus < 1 ? 1 : cpus > MAX_THREADS ? MAX_THREADS : (int)cpus;
-}
-
 typedef struct {
   const tiling *w;
   size_t a, b;
@@ -130,11 +111,11 @@ static int bucket(tiling *w) {
     free(key);
     return -1;
   }
-  int nthreads = n < 100000 ? 1 : thread_count();
-  key_share ks[MAX_THREADS];
+  int nthreads = n < 100000 ? 1 : g2g_thread_count();
+  key_share ks[G2G_MAX_THREADS];
   for (int k = 0; k < nthreads; k++)
     ks[k] = (key_share){w, n * (size_t)k / (size_t)nthreads, n * (size_t)(k + 1) / (size_t)nthreads, key};
-  on_threads(tile_keys, ks, sizeof *ks, nthreads);
+  g2g_on_threads(tile_keys, ks, sizeof *ks, nthreads);
   for (size_t k = 0; k < n; k++) w->start[key[k] + 1]++;
   for (size_t t = 0; t < nt; t++) w->start[t + 1] += w->start[t];
   memcpy(next, w->start, nt * sizeof *next);
@@ -756,8 +737,8 @@ static double sample_spacing(tiling *w, char *err, size_t errsize) {
   float **len = calloc(ns ? ns : 1, sizeof *len);
   size_t *cnt = calloc(ns ? ns : 1, sizeof *cnt);
   double spacing = -1;
-  int nthreads = thread_count();
-  spacing_share sh[MAX_THREADS];
+  int nthreads = g2g_thread_count();
+  spacing_share sh[G2G_MAX_THREADS];
   if (!len || !cnt) {
     snprintf(err, errsize, "out of memory for the spacing");
     goto done;
@@ -765,7 +746,7 @@ static double sample_spacing(tiling *w, char *err, size_t errsize) {
   for (int k = 0; k < nthreads; k++) {
     sh[k] = (spacing_share){w, (size_t)k, step, nt, (size_t)nthreads, len, cnt, 0, ""};
   }
-  on_threads(sample_edges, sh, sizeof *sh, nthreads);
+  g2g_on_threads(sample_edges, sh, sizeof *sh, nthreads);
   for (int k = 0; k < nthreads; k++)
     if (sh[k].failed) {
       snprintf(err, errsize, "%s", sh[k].err);
@@ -837,13 +818,8 @@ int g2g_tiled(g2g_mesh *m, const g2g_options *o, int method, double overshoot, g
   }
   w.max_edge = res->max_edge;
   pthread_mutex_init(&w.lock, NULL);
-  int nthreads = thread_count();
-  pthread_t th[MAX_THREADS];
-  int started[MAX_THREADS] = {0};
-  for (int k = 1; k < nthreads; k++) started[k] = pthread_create(&th[k], NULL, worker, &w) == 0;
-  worker(&w);
-  for (int k = 1; k < nthreads; k++)
-    if (started[k]) pthread_join(th[k], NULL);
+  int nthreads = g2g_thread_count();
+  g2g_on_threads(worker, &w, 0, nthreads);
   pthread_mutex_destroy(&w.lock);
   if (w.error) {
     g2g_fail(d, "%s", w.err);
