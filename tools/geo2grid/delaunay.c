@@ -65,6 +65,71 @@ static int tri_push(tri_list *l, uint32_t a, uint32_t b, uint32_t c) {
  * -1 uncertified (the run must be redone wider). */
 typedef int (*tri_filter)(void *user, const uint32_t v[3]);
 
+/* qh_new_qhull without its output step. That step, qh_prepare_output,
+ * walks every facet three times more: to triangulate the non-simplicial
+ * ones (Qt), and twice to mark the "good" ones against the Delaunay
+ * thresholds (qh_findgood_all), which nothing here reads. On a survey's
+ * random points every facet is simplicial, so the triangulation only
+ * walks; it is done (collect) when a lower facet needs it. 0, or Qhull's
+ * exit code. */
+static int build_hull(qhT *qh, coordT *xy, int n, FILE *errfile) {
+  qh_memcheck(qh); /* qh_zero did qh_meminit */
+  qh_initqhull_start(qh, NULL, NULL, errfile);
+  int exitcode = setjmp(qh->errexit);
+  if (!exitcode) {
+    char options[] = "qhull d Qbb Qc Qz Q12 Qt Q5";
+    qh->NOerrexit = False;
+    qh_initflags(qh, options);
+    qh->PROJECTdelaunay = True; /* as qh_new_qhull sets it for 'd' */
+    qh_init_B(qh, xy, n, 2, False);
+    qh_qhull(qh);
+    qh_check_output(qh);
+  }
+  qh->NOerrexit = True;
+  return exitcode;
+}
+
+/* Qt's triangulation, as qh_prepare_output does it. */
+static int triangulate(qhT *qh) {
+  int exitcode = setjmp(qh->errexit);
+  if (!exitcode) {
+    qh->NOerrexit = False;
+    qh_triangulate(qh);
+  }
+  qh->NOerrexit = True;
+  return exitcode;
+}
+
+/* The lower facets' triangles, as in qhull_run. 2 when a lower facet is
+ * not simplicial and the hull is not yet triangulated (nothing kept then
+ * counts: the caller triangulates and walks again; the filters only mark
+ * their own state, so a second call of one on a triangle is harmless). */
+static int collect(qhT *qh, const uint32_t *id, size_t n, tri_filter keep, void *user,
+                   tri_list *out, char *err, size_t errsize) {
+  facetT *facet;
+  vertexT *vertex, **vertexp;
+  FORALLfacets {
+    if (facet->upperdelaunay) continue;
+    if (!facet->simplicial && !qh->hasTriangulation) return 2;
+    uint32_t v[3];
+    int k = 0, bad = 0;
+    FOREACHvertex_(facet->vertices) {
+      int p = qh_pointid(qh, vertex->point);
+      if (k < 3 && p >= 0 && (size_t)p < n) v[k] = id ? id[p] : (uint32_t)p;
+      else bad = 1;
+      k++;
+    }
+    if (bad || k != 3) continue;
+    int verdict = keep ? keep(user, v) : 1;
+    if (verdict < 0) return 1;
+    if (verdict && tri_push(out, v[0], v[1], v[2])) {
+      snprintf(err, errsize, "out of memory for the triangulation");
+      return -1;
+    }
+  }
+  return 0;
+}
+
 /* One Qhull run over n points (coordinates xy, global ids id, or the
  * point's own index when id is NULL); triangles the filter keeps go to
  * out. Returns 0, 1 when a triangle was uncertified, -1 on failure. */
@@ -81,9 +146,14 @@ static int qhull_run(coordT *xy, const uint32_t *id, size_t n, tri_filter keep, 
   qhT *qh = &qh_qh;
   QHULL_LIB_CHECK
   qh_zero(qh, errfile);
-  char options[] = "qhull d Qbb Qc Qz Q12 Qt Q5";
-  int exitcode = qh_new_qhull(qh, 2, (int)n, xy, False, options, NULL, errfile);
-  int rc = 0;
+  const size_t first = out->n;
+  int exitcode = build_hull(qh, xy, (int)n, errfile);
+  int rc = exitcode ? -1 : collect(qh, id, n, keep, user, out, err, errsize);
+  if (rc == 2) {
+    out->n = first;
+    exitcode = triangulate(qh);
+    rc = exitcode ? -1 : collect(qh, id, n, keep, user, out, err, errsize);
+  }
   if (exitcode) {
     fflush(errfile);
     const char *text = msg && *msg ? msg : "unknown error";
@@ -91,32 +161,6 @@ static int qhull_run(coordT *xy, const uint32_t *id, size_t n, tri_filter keep, 
     snprintf(err, errsize,
              "Qhull could not triangulate the %zu points (are they all on a line?): %.*s", n,
              (int)(len > 200 ? 200 : len), text);
-    rc = -1;
-  } else {
-    facetT *facet;
-    vertexT *vertex, **vertexp;
-    FORALLfacets {
-      if (facet->upperdelaunay) continue;
-      uint32_t v[3];
-      int k = 0, bad = 0;
-      FOREACHvertex_(facet->vertices) {
-        int p = qh_pointid(qh, vertex->point);
-        if (k < 3 && p >= 0 && (size_t)p < n) v[k] = id ? id[p] : (uint32_t)p;
-        else bad = 1;
-        k++;
-      }
-      if (bad || k != 3) continue;
-      int verdict = keep ? keep(user, v) : 1;
-      if (verdict < 0) {
-        rc = 1;
-        break;
-      }
-      if (verdict && tri_push(out, v[0], v[1], v[2])) {
-        snprintf(err, errsize, "out of memory for the triangulation");
-        rc = -1;
-        break;
-      }
-    }
   }
   int curlong, totlong;
   qh_freeqhull(qh, !qh_ALL);
