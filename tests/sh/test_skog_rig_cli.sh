@@ -90,6 +90,12 @@ is_png "$tmp/area.png"
 awk -F, '/^[0-9]/ { n++; if (n > 1 && !($3 > a && $4 >= e)) bad = 1; a = $3; e = $4
   p = $1 / $4; if ($9 == 1 && ((p - $6) > 1e-6 * p || ($6 - p) > 1e-6 * p)) bad = 1 }
   END { exit bad || n != 12 }' "$tmp/area.csv" || fail "area rows"
+# the measured table is an input: an output that would replace it is
+# refused, and the table is left as it was
+cp "$m" "$tmp/measured.csv"
+expect 1 "$rig" area --tyre "$tyre" --measured "$tmp/measured.csv" -o "$tmp/measured.csv"
+grep -q 'measured.csv: is also an input.*would destroy the input' "$tmp/err" || fail "area over its measured table: $(cat "$tmp/err")"
+cmp -s "$m" "$tmp/measured.csv" || fail "area replaced its measured table"
 
 # dynamic over the cleat: the force history
 expect 0 "$rig" dynamic --tyre "$tyre" --from -0.5 --to 0.5 -o "$tmp/dyn.csv"

@@ -71,14 +71,12 @@ static void plot_area(FILE *g, const rig_common *c, const area_row *rows, size_t
 static const rig_table_want measured_columns[] = {{"load", RIG_DIM_FORCE, 1},
                                                    {"area", RIG_DIM_AREA, 1}};
 
-/* The measured table is not an output's input here (static's is): an
- * output may replace it, as it always could. */
 static const rig_sweep_command area_command = {
     .name = "area", .usage = usage, .default_csv = "skog-rig-area.csv",
     .ground = {RIG_GROUND_FLAT, RIG_GROUND_DEFAULT_HEIGHT, 0, 0.8}, .ground_ok = 0,
     .noise_needs_deflections = 0, .deflection_zero_ok = 0,
     .measured = measured_columns,
-    .measured_columns = sizeof measured_columns / sizeof measured_columns[0], .measured_is_input = 0};
+    .measured_columns = sizeof measured_columns / sizeof measured_columns[0]};
 
 int rig_cmd_area(int argc, char **argv) {
   rig_sweep_run run;

@@ -107,7 +107,7 @@ static const rig_sweep_command static_command = {
     .ground = {RIG_GROUND_FLAT, RIG_GROUND_DEFAULT_HEIGHT, 0, 0.8}, .ground_ok = 1,
     .noise_needs_deflections = 1, .deflection_zero_ok = 1,
     .measured = measured_columns,
-    .measured_columns = sizeof measured_columns / sizeof measured_columns[0], .measured_is_input = 1};
+    .measured_columns = sizeof measured_columns / sizeof measured_columns[0]};
 
 int rig_cmd_static(int argc, char **argv) {
   if (rig_has_soil(argc, argv)) return rig_cmd_static_soil(argc, argv);

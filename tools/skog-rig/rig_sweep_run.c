@@ -37,7 +37,7 @@ int rig_sweep_run_start(rig_sweep_run *r, const rig_sweep_command *cmd, int argc
   if (measured) {
     if (rig_table_load_with(measured, cmd->measured, cmd->measured_columns, &r->measured, &err) != SKOG_OK)
       return rig_error(RIG_EXIT_FAIL, "%s", err.message);
-    if (cmd->measured_is_input && outset_input(measured))
+    if (outset_input(measured))
       return rig_error(RIG_EXIT_FAIL, "%s", outset_error());
   }
   if (rig_press_on_ground(&r->press, r->c.tyre, &r->c.ground, &r->ground, &err) != SKOG_OK)

@@ -24,8 +24,7 @@ typedef struct {
   int ground_ok;           /* takes --ground, --height, --offset, --mu */
   int noise_needs_deflections, deflection_zero_ok; /* rig_sweep_finish's */
   const rig_table_want *measured; /* the columns --measured must have */
-  size_t measured_columns;
-  int measured_is_input; /* no output may replace the measured table */
+  size_t measured_columns; /* an input: no output may replace it */
 } rig_sweep_command;
 
 typedef struct {
