@@ -39,6 +39,20 @@ static inline void axis_advance(sk_axis *a) {
     a->next = a->next - 1;
 }
 
+/* Steps each axis past every line met at or before ta (both at a cell
+ * corner; a line whose time rounded to at or before ta is passed too),
+ * *tx and *ty the times of the lines each meets next. */
+static inline void axes_pass(sk_axis *ax, sk_axis *ay, double *tx, double *ty, double ta) {
+  while (*tx <= ta) {
+    axis_advance(ax);
+    *tx = axis_line_t(ax);
+  }
+  while (*ty <= ta) {
+    axis_advance(ay);
+    *ty = axis_line_t(ay);
+  }
+}
+
 /* The cell the ray is over at t, its grid coordinate clamped into the
  * grid, as interp.c locates it. */
 static inline size_t axis_cell(const sk_axis *a, double t) {

@@ -97,16 +97,7 @@ static double refine_root(const double F[N], double tol) {
   double lo = 0, hi = 1, df, f = sk_bernstein_eval(F, 0, &df), s = 0;
   double step = 1, prev = 1;
   for (int it = 0; it < SK_REFINE_MAX_ITER; it++) {
-    int newton_leaves = ((s - hi) * df - f) * ((s - lo) * df - f) > 0;
-    int newton_stalls = fabs(2.0 * f) > fabs(prev * df);
-    prev = step;
-    if (newton_leaves || newton_stalls) {
-      step = 0.5 * (hi - lo);
-      s = lo + step;
-    } else {
-      step = f / df;
-      s -= step;
-    }
+    s = sk_rtsafe_next(s, lo, hi, f, df, &step, &prev);
     f = sk_bernstein_eval(F, s, &df);
     if (f > 0)
       lo = s;
@@ -174,16 +165,7 @@ int sk_raycast_grid(const skog_terrain *t, const sk_ray *r, double max_t, double
     double tb = fmin(max_t, fmin(tx, ty));
     if (tb > ta && cell_crossing(t, r, &ax, &ay, ta, tb, t_hit)) return 1;
     ta = tb;
-    /* Step past every line met at tb (both at a cell corner); a line whose
-     * time rounded to at or before ta is passed as well. */
-    while (tx <= ta) {
-      axis_advance(&ax);
-      tx = axis_line_t(&ax);
-    }
-    while (ty <= ta) {
-      axis_advance(&ay);
-      ty = axis_line_t(&ay);
-    }
+    axes_pass(&ax, &ay, &tx, &ty, ta);
   }
   return 0;
 }

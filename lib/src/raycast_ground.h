@@ -5,6 +5,8 @@
 #ifndef SK_RAYCAST_GROUND_H
 #define SK_RAYCAST_GROUND_H
 
+#include <math.h>
+
 #include "terrain_impl.h"
 
 /* origin + t * dir, dir a unit vector, t the Euclidean distance. */
@@ -26,6 +28,23 @@ int sk_ray_gap(const skog_terrain *t, const sk_ray *r, double s, double *f, doub
 #define SK_REFINE_TOL 2.5e-13 /* m, plus the rounding of t itself */
 #define SK_REFINE_MAX_ITER 80
 int sk_ray_refine(const skog_terrain *t, const sk_ray *r, double lo, double hi, double *t_hit);
+
+/* One step of that iteration (Numerical Recipes' rtsafe) from s, where the
+ * function is f with slope df, in the bracket [lo, hi]: Newton's step, or
+ * half the bracket when Newton's would leave it or be more than half the
+ * step before last (*prev). Returns the next s; *step is the step taken. */
+static inline double sk_rtsafe_next(double s, double lo, double hi, double f, double df,
+                                    double *step, double *prev) {
+  int newton_leaves = ((s - hi) * df - f) * ((s - lo) * df - f) > 0;
+  int newton_stalls = fabs(2.0 * f) > fabs(*prev * df);
+  *prev = *step;
+  if (newton_leaves || newton_stalls) {
+    *step = 0.5 * (hi - lo);
+    return lo + *step;
+  }
+  *step = f / df;
+  return s - *step;
+}
 
 /* Grid terrain, gap(0) > 0 already checked: the cell walk and Bernstein
  * bounds of raycast_grid.c. */

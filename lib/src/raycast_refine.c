@@ -42,16 +42,7 @@ int sk_ray_refine(const skog_terrain *t, const sk_ray *r, double lo, double hi, 
   double f = s == lo ? flo : fhi, df = s == lo ? dflo : dfhi;
   double step = hi - lo, prev = step;
   for (int it = 0; it < SK_REFINE_MAX_ITER; it++) {
-    int newton_leaves = ((s - hi) * df - f) * ((s - lo) * df - f) > 0;
-    int newton_stalls = fabs(2.0 * f) > fabs(prev * df);
-    prev = step;
-    if (newton_leaves || newton_stalls) {
-      step = 0.5 * (hi - lo);
-      s = lo + step;
-    } else {
-      step = f / df;
-      s -= step;
-    }
+    s = sk_rtsafe_next(s, lo, hi, f, df, &step, &prev);
     double tol = SK_REFINE_TOL + 4.0 * DBL_EPSILON * fabs(s);
     rc = sk_ray_gap(t, r, s, &f, &df);
     if (rc != SKOG_OK) return rc;

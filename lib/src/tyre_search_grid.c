@@ -553,14 +553,7 @@ int sk_grid_first_crossing(const skog_terrain *terrain, const double origin[3],
       }
     }
     ta = tb;
-    while (tx <= ta) {
-      axis_advance(&ax);
-      tx = axis_line_t(&ax);
-    }
-    while (ty <= ta) {
-      axis_advance(&ay);
-      ty = axis_line_t(&ay);
-    }
+    axes_pass(&ax, &ay, &tx, &ty, ta);
   }
   return 0;
 }
