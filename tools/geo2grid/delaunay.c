@@ -69,9 +69,9 @@ typedef int (*tri_filter)(void *user, const uint32_t v[3]);
  * walks every facet three times more: to triangulate the non-simplicial
  * ones (Qt), and twice to mark the "good" ones against the Delaunay
  * thresholds (qh_findgood_all), which nothing here reads. On a survey's
- * random points every facet is simplicial, so the triangulation only
- * walks; it is done (collect) when a lower facet needs it. 0, or Qhull's
- * exit code. */
+ * random points every facet is simplicial and the triangulation would only
+ * walk; collect asks for it when a lower facet is not. Each walk misses
+ * the cache at every facet. 0, or Qhull's exit code. */
 static int build_hull(qhT *qh, coordT *xy, int n, FILE *errfile) {
   qh_memcheck(qh); /* qh_zero did qh_meminit */
   qh_initqhull_start(qh, NULL, NULL, errfile);
